@@ -18,7 +18,7 @@ _registered_modules = []
 
 
 def register():
-    from . import operators, panels, properties
+    from .blender import operators, panels, properties
 
     global _registered_modules
     _registered_modules = [properties, operators, panels]

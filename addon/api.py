@@ -8,8 +8,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import bake as _bake, compat, fcurves as fcurve_io, keyframes
-from .bake import BakeSummary
+from .blender import bake as _bake, compat, fcurves as fcurve_io
+from .core import keyframes
+from .blender.bake import BakeSummary
 
 __all__ = ["BakeSummary", "InterpolationSummary", "bake_path", "bake_paths", "interpolate_fcurves",
            "selected_fcurves"]

@@ -44,7 +44,7 @@ def clear_scene():
 
 
 def keyed_channel(name, z_offset):
-    from pathpace import compat
+    from pathpace.blender import compat
 
     obj = bpy.data.objects.new(name, None)
     obj.empty_display_type = "SPHERE"
@@ -78,7 +78,7 @@ def second_derivative_jumps(fcurve, step=2e-2):
 
 def demo_fcurves(out):
     from pathpace import api
-    from pathpace.splines import CatmullRom, NaturalCubic
+    from pathpace.core.splines import CatmullRom, NaturalCubic
 
     t = np.linspace(KEY_FRAMES[0], KEY_FRAMES[-1], 2001)
     rows = []
@@ -111,7 +111,7 @@ NOTES_EASE = dict(timing="EASE", accel_end=34, decel_start=34, ease_shape="parab
 
 
 def keyed_mover(name):
-    from pathpace import compat
+    from pathpace.blender import compat
 
     obj = bpy.data.objects.new(name, None)
     obj.empty_display_type = "ARROWS"
@@ -149,7 +149,7 @@ def bezier_curve_object(name, curve):
 def follow_path_bake(curve_object, timing, frames, path_duration=1000):
     """Follow Path with eval_time keyed to the same fraction profile, then Bake Action (visual keys).
     Returns (positions (F, 3) read back from the baked keys, bake seconds)."""
-    from pathpace import compat, fcurves as fcurve_io
+    from pathpace.blender import compat, fcurves as fcurve_io
 
     data = curve_object.data
     data.use_path = True
@@ -184,9 +184,10 @@ def follow_path_bake(curve_object, timing, frames, path_duration=1000):
 
 
 def demo_notes_example(out):
-    from pathpace import api, bake, compat, fcurves as fcurve_io
-    from pathpace.arclength import MotionPath
-    from pathpace.timing import Timing
+    from pathpace import api
+    from pathpace.blender import bake, compat, fcurves as fcurve_io
+    from pathpace.core.arclength import MotionPath
+    from pathpace.core.timing import Timing
 
     mover = keyed_mover("PathPace")
     plan_options = dict(orientation="TANGENT", **NOTES_EASE)

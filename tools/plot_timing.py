@@ -2,7 +2,7 @@
 """Plot the lecture notes' timing example: at rest at frame 22, fastest at 34, stopped at 67.
 
 Draws the fraction of the path covered and the speed (fraction per frame) against the frame
-for the four ease shapes of pathpace.timing.Timing.ease and for constant speed, and writes
+for the four ease shapes of pathpace.core.timing.Timing.ease and for constant speed, and writes
 docs/timing.png (the README embeds it).
 
     PYTHONPATH=build /usr/bin/python3 tools/plot_timing.py [--output docs/timing.png]
@@ -19,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from pathpace.timing import EASE_SHAPES, Timing  # noqa: E402
+from pathpace.core.timing import EASE_SHAPES, Timing  # noqa: E402
 
 START, PEAK, END = 22.0, 34.0, 67.0
 

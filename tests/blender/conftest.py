@@ -5,7 +5,7 @@ import bpy
 import numpy as np
 import pytest
 
-from pathpace import compat
+from pathpace.blender import compat
 
 
 def _clear_data():

@@ -9,9 +9,10 @@ import pytest
 from mathutils import Matrix, Vector, geometry
 
 from conftest import action_state, assert_same_state, fcurve_state, keyed_object, select_only  # noqa: F401
-from pathpace import api, bake, compat, fcurves as fcurve_io
-from pathpace.arclength import ArcLength
-from pathpace.splines import CatmullRom
+from pathpace import api
+from pathpace.blender import bake, compat, fcurves as fcurve_io
+from pathpace.core.arclength import ArcLength
+from pathpace.core.splines import CatmullRom
 
 NOTES_FRAMES = np.array([22.0, 40.0, 67.0])
 NOTES_POINTS = np.array([[-5.0, 0.0, 0.0], [0.0, 3.0, 0.0], [5.0, 0.0, 0.0]])
@@ -117,7 +118,7 @@ def test_bezier_curve_source_matches_blenders_interpolate_bezier(scene):
     left, right = points + rng.normal(size=(4, 3)), points + rng.normal(size=(4, 3))
     transform = Matrix.Translation((1, 2, 3)) @ Matrix.Rotation(0.7, 4, "Z") @ Matrix.Scale(1.5, 4)
     curve_obj = bezier_curve_object("BezierPath", points, left, right, matrix=transform)
-    from pathpace import sources
+    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj, 0).curve
     world = curve_obj.matrix_world
     resolution = 33
@@ -172,7 +173,7 @@ def assert_follows_tessellation(curve_obj):
     evaluated = curve_obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
     tessellated = np.array([tuple(v.co) for v in evaluated.to_mesh().vertices])
     evaluated.to_mesh_clear()
-    from pathpace import sources
+    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj, 0).curve
     # Sampled densely and at every knot, so corners of a poly spline are vertices too.
     polyline = path.evaluate(np.union1d(np.linspace(*path.domain, 20000), path.knots))
@@ -198,7 +199,7 @@ def test_quaternion_orientation_has_no_sign_flips_and_faces_along_the_path(scene
     q = baked(obj, "rotation_quaternion", 4, summary.frames)
     assert np.all(np.einsum("ij,ij->i", q[1:], q[:-1]) > 0)
     plan = bake.plan_bake(obj, timing="CONSTANT", orientation="MINIMAL_TWIST")
-    from pathpace import transforms
+    from pathpace.core import transforms
     forward = transforms.quaternions_to_matrices(plan.channels["rotation_quaternion"])[:, :, 1]
     velocity = np.gradient(plan.channels["location"], plan.frames, axis=0)
     tangent = velocity / np.linalg.norm(velocity, axis=1, keepdims=True)
@@ -240,7 +241,7 @@ def test_keep_timing_follows_the_spline_through_the_keys_at_their_frames(scene):
     points = np.array([[0, 0, 0], [1, 3, 0], [4, 2, 2], [5, -1, 0]], dtype=float)
     obj = keyed_path("Keep", frames, points)
     summary = api.bake_path(obj, timing="KEEP", interpolation="NATURAL", step=0.25)
-    from pathpace.splines import NaturalCubic
+    from pathpace.core.splines import NaturalCubic
     reference = NaturalCubic(points, frames).evaluate(summary.frames)
     np.testing.assert_allclose(baked(obj, "location", 3, summary.frames), reference, atol=1e-5)
 
@@ -275,7 +276,7 @@ def test_child_of_an_animated_rotated_parent_follows_the_curve_in_world_space(sc
     child.rotation_mode = "QUATERNION"
     summary = api.bake_path(child, source="CURVE", curve="WorldPath", timing="CONSTANT", frame_start=1, frame_end=50,
                             orientation="TANGENT")
-    from pathpace import sources
+    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj).curve
     plan_world = ArcLength(path)
     expected = path.evaluate(plan_world.parameter(np.linspace(0, 1, 50) * plan_world.length))
@@ -342,7 +343,7 @@ def test_timing_curve_property_as_fraction_and_speed(scene):
 
 @pytest.mark.parametrize("rotation_mode", ["XYZ", "ZXY", "QUATERNION", "AXIS_ANGLE"])
 def test_keys_orientation_interpolates_the_objects_rotation_keys(scene, rotation_mode):
-    from pathpace import rotations, transforms
+    from pathpace.core import rotations, transforms
     key_frames = np.array([1.0, 15.0, 40.0])
     euler_keys = np.array([[0.0, 0.0, 0.0], [0.4, -0.3, 1.2], [1.0, 0.2, 2.8]])
     quaternion_keys = transforms.euler_to_quaternions(euler_keys, "XYZ")
@@ -389,7 +390,7 @@ def test_delta_transforms_are_honoured(scene):
     mover.delta_rotation_euler = (0.0, 0.0, 1.0)
     api.bake_path(mover, source="CURVE", curve="DeltaPath", timing="CONSTANT", frame_start=1, frame_end=30,
                   orientation="TANGENT", forward_axis="Y", up_axis="Z")
-    from pathpace import sources
+    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj).curve
     arc = ArcLength(path)
     parameters = arc.parameter(np.linspace(0, 1, 30) * arc.length)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import evaluate_fcurve, keyed_object
-from pathpace import compat, fcurves
+from pathpace.blender import compat, fcurves
 
 
 @pytest.mark.parametrize("extrapolation", ["CONSTANT", "LINEAR"])

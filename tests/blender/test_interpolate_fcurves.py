@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from conftest import action_state, assert_same_state, evaluate_fcurve, fcurve_state, keyed_object, select_only
-from pathpace import api, compat
-from pathpace.splines import BSpline, CatmullRom, KochanekBartels, MonotoneCubic, NaturalCubic
+from pathpace import api
+from pathpace.blender import compat
+from pathpace.core.splines import BSpline, CatmullRom, KochanekBartels, MonotoneCubic, NaturalCubic
 
 FRAMES = np.array([1.0, 4.0, 5.5, 11.0, 13.0, 20.0, 31.0, 32.0])
 VALUES = np.array([0.0, 2.5, -1.0, 3.0, 3.2, -4.0, 1.0, 1.5])

@@ -5,9 +5,9 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from pathpace.arclength import DEFAULT_TOLERANCE, ArcLength, ArcLengthTable, MotionPath
-from pathpace.splines import CatmullRom, NaturalCubic
-from pathpace.timing import Timing
+from pathpace.core.arclength import DEFAULT_TOLERANCE, ArcLength, ArcLengthTable, MotionPath
+from pathpace.core.splines import CatmullRom, NaturalCubic
+from pathpace.core.timing import Timing
 
 RNG = np.random.default_rng(20261215)
 

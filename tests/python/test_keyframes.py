@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from pathpace import keyframes
-from pathpace.splines import CatmullRom
+from pathpace.core import keyframes
+from pathpace.core.splines import CatmullRom
 
 
 def test_stretches_are_runs_of_two_or_more():

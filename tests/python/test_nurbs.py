@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import BSpline
 
-from pathpace import nurbs
+from pathpace.core import nurbs
 
 RNG = np.random.default_rng(11)
 

@@ -1,4 +1,4 @@
-"""pathpace.rotations: the quaternion convention against scipy, slerp, rotation splines (keys,
+"""pathpace.core.rotations: the quaternion convention against scipy, slerp, rotation splines (keys,
 C1 across uneven keys, angular velocity, angle re-parametrization, retiming) and frames along
 paths (the analytic rotation-minimizing frame of a helix, closed loops, tangent frames, banking)."""
 
@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation, Slerp
 
-from pathpace import rotations
-from pathpace.rotations import RotationSpline, compose, conjugate, make_sign_continuous, path_frames, rotate, slerp
-from pathpace.splines import CatmullRom
+from pathpace.core import rotations
+from pathpace.core.rotations import RotationSpline, compose, conjugate, make_sign_continuous, path_frames, rotate, slerp
+from pathpace.core.splines import CatmullRom
 
 RNG = np.random.default_rng(20270105)
 SMOOTH = [("squad", {}), ("catmull_rom", {}), ("catmull_rom", {"tension": 0.3}),
@@ -312,7 +312,7 @@ def test_angle_reparametrization_turns_at_constant_angular_speed(method, options
 
 
 class SmoothstepTiming:
-    """Stand-in for pathpace.timing.Timing: fraction(frames) eases from 0 at `start` to 1 at `end`."""
+    """Stand-in for pathpace.core.timing.Timing: fraction(frames) eases from 0 at `start` to 1 at `end`."""
 
     def __init__(self, start, end):
         self.start, self.end = start, end
@@ -521,7 +521,7 @@ def test_bank_smoothing_averages_the_clamped_angles():
 
 
 class FakeMotionPath:
-    """Stand-in for pathpace.arclength.MotionPath: frames -> curve parameters by a smoothstep
+    """Stand-in for pathpace.core.arclength.MotionPath: frames -> curve parameters by a smoothstep
     (at rest at both ends), velocity by the chain rule, in units per frame."""
 
     def __init__(self, curve, start, end):
@@ -567,8 +567,8 @@ def test_motion_path_frames_use_curve_directions_and_frame_speeds():
 
 
 def test_real_motion_path_when_available():
-    arclength = pytest.importorskip("pathpace.arclength")
-    timing = pytest.importorskip("pathpace.timing")
+    arclength = pytest.importorskip("pathpace.core.arclength")
+    timing = pytest.importorskip("pathpace.core.timing")
     curve = banked_turn_curve()
     path = arclength.MotionPath(curve, timing.Timing.ease(1.0, 90.0))
     frames = np.arange(1.0, 91.0)

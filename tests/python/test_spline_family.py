@@ -11,8 +11,8 @@ import pytest
 from scipy.interpolate import PchipInterpolator
 from scipy.spatial import Delaunay
 
-from pathpace import splines
-from pathpace.splines import (Bezier, BSpline, CatmullRom, Hermite, KochanekBartels, MonotoneCubic, NaturalCubic,
+from pathpace.core import splines
+from pathpace.core.splines import (Bezier, BSpline, CatmullRom, Hermite, KochanekBartels, MonotoneCubic, NaturalCubic,
                               bezier_point)
 
 RNG = np.random.default_rng(20260301)

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from scipy.interpolate import CubicSpline
 
-from pathpace import splines
-from pathpace.splines import CatmullRom, NaturalCubic
+from pathpace.core import splines
+from pathpace.core.splines import CatmullRom, NaturalCubic
 
 RNG = np.random.default_rng(20261214)
 

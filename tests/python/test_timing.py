@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from scipy.integrate import cumulative_trapezoid
 
-from pathpace.timing import EASE_SHAPES, Timing
+from pathpace.core.timing import EASE_SHAPES, Timing
 
 RNG = np.random.default_rng(7)
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from pathpace import transforms
+from pathpace.core import transforms
 
 RNG = np.random.default_rng(99)
 

@@ -5,7 +5,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import compat, keyframes
+from . import compat
+from ..core import keyframes
 
 
 @dataclass

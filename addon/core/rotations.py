@@ -26,7 +26,7 @@ import math
 
 import numpy as np
 
-from . import _native
+from .. import _native
 
 __all__ = [
     "slerp",

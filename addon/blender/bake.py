@@ -15,9 +15,10 @@ from dataclasses import dataclass, field
 import bpy
 import numpy as np
 
-from . import compat, fcurves as fcurve_io, keyframes, rotations, sources, splines, transforms
-from .arclength import ArcLength, MotionPath
-from .timing import Timing
+from . import compat, fcurves as fcurve_io, sources
+from ..core import keyframes, rotations, splines, transforms
+from ..core.arclength import ArcLength, MotionPath
+from ..core.timing import Timing
 
 SOURCES = ("KEYFRAMES", "CURVE")
 INTERPOLATIONS = ("CATMULL_ROM", "NATURAL", "KOCHANEK_BARTELS", "B_SPLINE", "LINEAR")

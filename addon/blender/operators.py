@@ -2,7 +2,8 @@
 
 import bpy
 
-from . import api, compat, properties
+from .. import api
+from . import compat, properties
 
 
 class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):

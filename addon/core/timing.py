@@ -21,7 +21,7 @@ of that shape). Evaluation is native and vectorized.
 
 import numpy as np
 
-from . import _native
+from .. import _native
 
 __all__ = ["Timing", "EASE_SHAPES"]
 

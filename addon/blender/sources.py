@@ -10,7 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import compat, fcurves as fcurve_io, nurbs, splines
+from . import compat, fcurves as fcurve_io
+from ..core import nurbs, splines
 
 
 @dataclass

@@ -31,7 +31,7 @@ shape. Curves built from 1-D points give scalar points (no trailing axis), like 
 
 import numpy as np
 
-from . import _native
+from .. import _native
 from .timing import Timing
 
 __all__ = ["ArcLength", "ArcLengthTable", "MotionPath", "DEFAULT_TOLERANCE"]

@@ -4,7 +4,7 @@ object's parent space. Arrays in, arrays out; no per-sample Python loops."""
 
 import numpy as np
 
-from . import _native
+from .. import _native
 
 EULER_ORDERS = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
 # Below this angle (radians) an axis-angle rotation has no defined axis; the previous one is kept.

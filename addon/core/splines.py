@@ -20,7 +20,7 @@ C2, through none of them). :func:`bezier_point` evaluates one Bezier curve of an
 
 import numpy as np
 
-from . import _native
+from .. import _native
 
 __all__ = ["Curve", "CatmullRom", "NaturalCubic", "Hermite", "KochanekBartels", "Bezier", "BSpline", "MonotoneCubic",
            "bezier_point"]
