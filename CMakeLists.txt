@@ -1,5 +1,8 @@
 cmake_minimum_required(VERSION 3.18)
-project(pathpace VERSION 0.1.0 LANGUAGES CXX)
+# The version lives in one place, the extension manifest; bl_info is checked against it by a test.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/blender_manifest.toml _pathpace_version_line REGEX "^version = ")
+string(REGEX REPLACE "^version = \"([0-9.]+)\".*" "\\1" PATHPACE_VERSION "${_pathpace_version_line}")
+project(pathpace VERSION ${PATHPACE_VERSION} LANGUAGES CXX)
 
 # PathPace: a C++17 spline / arc-length / orientation library (native/), its pybind11
 # module, and the Blender add-on assembled around it. One build makes all three and the tests.
@@ -28,7 +31,6 @@ file(GLOB PATHPACE_NATIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(pathpace_core STATIC ${PATHPACE_NATIVE_SOURCES})
 target_include_directories(pathpace_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/native/include)
 target_link_libraries(pathpace_core PUBLIC glm::glm)
-target_compile_definitions(pathpace_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_compile_options(pathpace_core PRIVATE -Wall -Wextra -Wpedantic)
 
 # ---- Python module + add-on package ---------------------------------------------------------
@@ -68,6 +70,10 @@ if(PATHPACE_BUILD_PYTHON)
                              ${CMAKE_CURRENT_SOURCE_DIR}/blender_manifest.toml ${PATHPACE_PACKAGE_DIR}/blender_manifest.toml
                      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/blender_manifest.toml)
   add_custom_target(pathpace_addon ALL DEPENDS ${_copied} ${PATHPACE_PACKAGE_DIR}/blender_manifest.toml)
+  # Files deleted or moved in addon/ are removed from the package too, on every build.
+  add_custom_command(TARGET pathpace_addon PRE_BUILD
+                     COMMAND ${CMAKE_COMMAND} -DADDON=${CMAKE_CURRENT_SOURCE_DIR}/addon -DPACKAGE=${PATHPACE_PACKAGE_DIR}
+                             -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/prune_package.cmake)
   add_dependencies(_native pathpace_addon)
 endif()
 

@@ -1,19 +1,24 @@
 """The scripting API: what the operators do, callable from any script (``blender -b``).
 
-Every function computes all results first and writes last, so a ValueError leaves every
-datablock as it was.
+Each call reads its inputs from Blender (``pathpace.blender.sources``), plans everything with
+the bpy-free core (``pathpace.core``), and only then writes (``pathpace.blender.write``), so a
+ValueError leaves every datablock as it was. The keyword arguments are the fields of
+:class:`~pathpace.core.options.BakeOptions` and :class:`~pathpace.core.options.InterpolateOptions`
+(same names, same defaults; the operators build those dataclasses from their properties).
 """
 
+import math
 from dataclasses import dataclass, field
 
-import numpy as np
+import bpy
 
-from .blender import bake as _bake, compat, fcurves as fcurve_io
-from .core import keyframes
-from .blender.bake import BakeSummary
+from .blender import compat, sources, write
+from .core import bake as planning, keyframes
+from .core.bake import BakeSummary
+from .core.options import BakeOptions, InterpolateOptions
 
-__all__ = ["BakeSummary", "InterpolationSummary", "bake_path", "bake_paths", "interpolate_fcurves",
-           "selected_fcurves"]
+__all__ = ["BakeOptions", "BakeSummary", "InterpolateOptions", "InterpolationSummary", "bake", "bake_path",
+           "bake_paths", "interpolate", "interpolate_fcurves", "selected_fcurves"]
 
 
 @dataclass
@@ -32,17 +37,14 @@ def _describe(fcurve):
 
 
 def selected_fcurves(objects):
-    """Selected (``fcurve.select``), visible, unlocked F-curves of the objects' actions."""
+    """Selected (``fcurve.select``) F-curves of the objects' actions."""
     result = []
     for obj in objects:
         result.extend(fc for fc in compat.action_fcurves(obj) if fc.select)
     return result
 
 
-def _outer_slope(key, handle):
-    """Slope of a key's handle (value units per frame), 0 for a handle without frame extent."""
-    dx = key[0] - handle[0]
-    return 0.0 if dx == 0 else (key[1] - handle[1]) / dx
+# ---- F-curves ------------------------------------------------------------------------------
 
 
 def interpolate_fcurves(fcurves, method="CATMULL_ROM", *, scope="SELECTED", output="HANDLES", step=1.0,
@@ -63,65 +65,43 @@ def interpolate_fcurves(fcurves, method="CATMULL_ROM", *, scope="SELECTED", outp
     the curve beyond them keeps its shape). Segments outside the stretches do not change. Locked and hidden curves are skipped, as are curves with fewer than 2
     keys in scope (a warning each). Everything is computed before anything is written.
     """
-    if scope not in ("SELECTED", "ALL"):
-        raise ValueError(f"scope must be 'SELECTED' or 'ALL', got {scope!r}")
-    if output not in ("HANDLES", "BAKE"):
-        raise ValueError(f"output must be 'HANDLES' or 'BAKE', got {output!r}")
-    if method not in keyframes.METHODS:
-        raise ValueError(f"unknown method {method!r} (expected one of {', '.join(keyframes.METHODS)})")
-    if output == "BAKE" and not (step >= 1e-3):
-        raise ValueError(f"step must be at least 0.001 frames, got {step}")
-    options = dict(tension=tension, continuity=continuity, bias=bias, end=end)
+    options = InterpolateOptions(method=method, scope=scope, output=output, step=step, tension=tension,
+                                 continuity=continuity, bias=bias, end=end)
+    return interpolate(fcurves, options)
+
+
+def interpolate(fcurves, options):
+    """:func:`interpolate_fcurves` with an :class:`~pathpace.core.options.InterpolateOptions`."""
     summary = InterpolationSummary()
     planned = []
     for fcurve in fcurves:
         if fcurve.lock or fcurve.hide:
             summary.warnings.append(f"{_describe(fcurve)}: {'locked' if fcurve.lock else 'hidden'}, skipped")
             continue
-        keys = fcurve_io.read_keys(fcurve)
-        mask = keys.select if scope == "SELECTED" else np.ones(len(keys), dtype=bool)
-        runs = keyframes.stretches(mask)
-        if not runs:
+        try:
+            plan = keyframes.plan_interpolation(sources.read_keys(fcurve), options)
+        except ValueError as error:
+            raise ValueError(f"{_describe(fcurve)}, {error}") from None
+        if plan is None:
             summary.warnings.append(f"{_describe(fcurve)}: fewer than 2 consecutive keys in scope, skipped")
             continue
-        changed = np.zeros(len(keys), dtype=bool)
-        bakes = []
-        for first, last in runs:
-            span = slice(first, last + 1)
-            frames, values = keys.frames[span], keys.values[span]
-            run_options = dict(options)
-            if method == "NATURAL" and end == "clamped":
-                run_options.update(start_slope=_outer_slope(keys.co[first], keys.handle_left[first]),
-                                   end_slope=_outer_slope(keys.co[last], keys.handle_right[last]))
-            try:
-                if output == "BAKE":
-                    sample = keyframes.sample_frames(frames[0], frames[-1], float(step))
-                    bakes.append((sample, keyframes.sample_stretch(method, frames, values, sample, **run_options)))
-                    continue
-                stretch = keyframes.stretch_as_bezier(method, frames, values, **run_options)
-            except ValueError as error:
-                raise ValueError(f"{_describe(fcurve)}, keys {first}..{last}: {error}") from None
-            keys.co[span] = stretch.co
-            keys.handle_right[first:last] = stretch.handle_right[:-1]
-            keys.handle_left[first + 1:last + 1] = stretch.handle_left[1:]
-            keys.interpolation[first:last] = compat.INTERPOLATION_BEZIER
-            changed[span] = True
-        planned.append((fcurve, keys, changed, bakes))
+        planned.append((fcurve, plan))
     # Everything is computed: now write.
-    for fcurve, keys, changed, bakes in planned:
-        if bakes:
-            for sample, values in bakes:
-                # The stretch's end keys stay: the segments beyond them keep their shape.
-                summary.keys_changed += fcurve_io.replace_range(fcurve, sample[1:-1], values[1:-1], sample[0], sample[-1],
-                                                                keep_ends=True)
-        else:
-            fcurve_io.write_keys(fcurve, keys, changed)
-            summary.keys_changed += int(changed.sum())
+    for fcurve, plan in planned:
+        summary.keys_changed += write.write_interpolation(fcurve, plan)
         summary.curves_changed += 1
     return summary
 
 
-def bake_path(obj, *, progress=None, **options):
+# ---- baking --------------------------------------------------------------------------------
+
+
+def bake_path(obj, *, source="KEYFRAMES", curve="", spline_index=0, interpolation="CATMULL_ROM", alpha=0.5,
+              tension=0.0, continuity=0.0, bias=0.0, timing="CONSTANT", frame_start=None, frame_end=None,
+              accel_end=None, decel_start=None, ease_shape="sine", timing_property="pathpace_timing",
+              timing_mode="FRACTION", orientation="NONE", forward_axis="Y", up_axis="Z", bank=0.0,
+              max_bank=math.radians(45.0), bank_smoothing=0.0, rotation_interpolation="SQUAD", step=1.0,
+              new_action=False, progress=None):
     """Bake ``obj``'s motion along a path into keys; returns a :class:`BakeSummary`.
 
     Options (the operator's properties have the same names and defaults):
@@ -152,14 +132,109 @@ def bake_path(obj, *, progress=None, **options):
     A CURVE path is followed in world space whatever the object is parented to: each frame is
     written in its parent space (the parent's animation and matrix_parent_inverse included).
     ``progress``: optional callable taking a fraction in [0, 1].
+
+    Every check and computation happens before anything is written: a ValueError (bad option,
+    missing keys, locked F-curve, ...) leaves every datablock as it was.
     """
-    return _bake.write_bake(_bake.plan_bake(obj, progress, **options))
+    options = BakeOptions(
+        source=source, curve=curve, spline_index=spline_index, interpolation=interpolation, alpha=alpha,
+        tension=tension, continuity=continuity, bias=bias, timing=timing, frame_start=frame_start,
+        frame_end=frame_end, accel_end=accel_end, decel_start=decel_start, ease_shape=ease_shape,
+        timing_property=timing_property, timing_mode=timing_mode, orientation=orientation,
+        forward_axis=forward_axis, up_axis=up_axis, bank=bank, max_bank=max_bank, bank_smoothing=bank_smoothing,
+        rotation_interpolation=rotation_interpolation, step=step, new_action=new_action)
+    return bake([obj], options, progress=progress)[0]
 
 
-def bake_paths(objects, *, progress=None, **options):
-    """Bake several objects with the same options: every bake is computed before any is written.
+def bake_paths(objects, *, source="KEYFRAMES", curve="", spline_index=0, interpolation="CATMULL_ROM", alpha=0.5,
+               tension=0.0, continuity=0.0, bias=0.0, timing="CONSTANT", frame_start=None, frame_end=None,
+               accel_end=None, decel_start=None, ease_shape="sine", timing_property="pathpace_timing",
+               timing_mode="FRACTION", orientation="NONE", forward_axis="Y", up_axis="Z", bank=0.0,
+               max_bank=math.radians(45.0), bank_smoothing=0.0, rotation_interpolation="SQUAD", step=1.0,
+               new_action=False, progress=None):
+    """Bake several objects with the same options (those of :func:`bake_path`); returns a
+    :class:`BakeSummary` per object. Every bake is computed before any is written.
 
     With ``source="CURVE"`` an object and one of its ancestors cannot be baked together (the
     child's world-space path depends on the parent's new motion): bake the parent first.
     """
-    return [_bake.write_bake(plan) for plan in _bake.plan_bakes(objects, progress, **options)]
+    options = BakeOptions(
+        source=source, curve=curve, spline_index=spline_index, interpolation=interpolation, alpha=alpha,
+        tension=tension, continuity=continuity, bias=bias, timing=timing, frame_start=frame_start,
+        frame_end=frame_end, accel_end=accel_end, decel_start=decel_start, ease_shape=ease_shape,
+        timing_property=timing_property, timing_mode=timing_mode, orientation=orientation,
+        forward_axis=forward_axis, up_axis=up_axis, bank=bank, max_bank=max_bank, bank_smoothing=bank_smoothing,
+        rotation_interpolation=rotation_interpolation, step=step, new_action=new_action)
+    return bake(objects, options, progress=progress)
+
+
+def _check_no_ancestors(objects):
+    names = {obj.name for obj in objects}
+    for obj in objects:
+        ancestor = obj.parent
+        while ancestor is not None:
+            if ancestor.name in names:
+                raise ValueError(f"'{obj.name}' and its parent '{ancestor.name}' are baked together, but the child's "
+                                 f"world-space path depends on the parent's new motion: bake '{ancestor.name}' first")
+            ancestor = ancestor.parent
+
+
+def _naming(obj, objects, error):
+    """With several objects, an error says which one it is about."""
+    return ValueError(f"{obj.name}: {error}" if len(objects) > 1 else str(error))
+
+
+def plan_bakes(objects, options, *, progress=None):
+    """The :class:`~pathpace.core.bake.BakePlan` of each object; writes nothing.
+
+    Every object is read, validated and planned up to its parent space before any parent space is
+    sampled (which steps the scene through frames).
+    """
+    if not isinstance(options, BakeOptions):
+        raise TypeError(f"options must be a BakeOptions, got {type(options).__name__}")
+    objects = list(objects)
+    context = bpy.context
+    scene = context.scene
+    context.view_layer.update()  # matrices of objects moved since the last update
+    if options.source == "CURVE":
+        _check_no_ancestors(objects)
+    count = max(len(objects), 1)
+
+    def reporter(n, start, share):
+        if progress is None:
+            return None
+        return lambda fraction: progress((n + start + share * fraction) / count)
+
+    motions = []
+    for n, obj in enumerate(objects):
+        try:
+            path = sources.bake_source(obj, options, scene)
+            frames = planning.bake_frames(path, options)
+            timing_values = (sources.property_values(obj, options.timing_property, frames)
+                             if options.timing == "CURVE" else None)
+            rotation_keys = sources.rotation_keys(obj) if options.orientation == "KEYS" else None
+            motion = planning.plan_motion(path, options, frames, timing_values=timing_values,
+                                          rotation_keys=rotation_keys, progress=reporter(n, 0.0, 0.5))
+            sources.check_writable(obj, options)
+            motions.append((obj, motion, sources.bake_warnings(obj, options)))
+        except ValueError as error:
+            raise _naming(obj, objects, error) from None
+    plans = []
+    for n, (obj, motion, warnings) in enumerate(motions):
+        try:
+            parents = (sources.parent_matrices(obj, motion.frames, scene, reporter(n, 0.5, 0.5))
+                       if motion.world_space else None)
+            plans.append(planning.plan_channels(motion, sources.object_state(obj), options, parents, warnings))
+        except ValueError as error:
+            raise _naming(obj, objects, error) from None
+    return plans
+
+
+def bake(objects, options, *, progress=None):
+    """:func:`bake_paths` with a :class:`~pathpace.core.options.BakeOptions`."""
+    objects = list(objects)
+    plans = plan_bakes(objects, options, progress=progress)
+    summaries = [write.write_bake(obj, plan) for obj, plan in zip(objects, plans)]
+    if progress is not None:
+        progress(1.0)
+    return summaries

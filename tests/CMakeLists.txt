@@ -6,6 +6,12 @@ add_executable(pathpace_native_tests ${PATHPACE_NATIVE_TESTS})
 target_link_libraries(pathpace_native_tests PRIVATE pathpace_core GTest::gtest GTest::gtest_main)
 add_test(NAME native COMMAND pathpace_native_tests --gtest_brief=1)
 
+# Formatting and lint (ruff, clang-format): tools/lint; tools/format fixes what it reports.
+add_test(NAME lint COMMAND ${CMAKE_SOURCE_DIR}/tools/lint)
+
+# The build and test scripts themselves (tools/build must fail when the build fails).
+add_test(NAME tools COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+
 # pytest on the assembled package (build/pathpace) with the interpreter the module was built for.
 add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(python PROPERTIES ENVIRONMENT "PATHPACE_PACKAGE_PARENT=${CMAKE_BINARY_DIR}")

@@ -149,7 +149,7 @@ def bezier_curve_object(name, curve):
 def follow_path_bake(curve_object, timing, frames, path_duration=1000):
     """Follow Path with eval_time keyed to the same fraction profile, then Bake Action (visual keys).
     Returns (positions (F, 3) read back from the baked keys, bake seconds)."""
-    from pathpace.blender import compat, fcurves as fcurve_io
+    from pathpace.blender import compat, sources
 
     data = curve_object.data
     data.use_path = True
@@ -179,19 +179,22 @@ def follow_path_bake(curve_object, timing, frames, path_duration=1000):
                      visual_keying=True, clear_constraints=True, bake_types={"OBJECT"})
     elapsed = time.perf_counter() - started
     by_index = {fc.array_index: fc for fc in compat.action_fcurves(follower) if fc.data_path == "location"}
-    positions = np.column_stack([fcurve_io.evaluate_bulk(by_index[i], frames) for i in range(3)])
+    positions = np.column_stack([sources.evaluate_fcurve(by_index[i], frames) for i in range(3)])
     return positions, elapsed
 
 
 def demo_notes_example(out):
     from pathpace import api
-    from pathpace.blender import bake, compat, fcurves as fcurve_io
+    from pathpace.blender import compat, sources
+    from pathpace.core import bake as planning
+    from pathpace.core.options import BakeOptions
     from pathpace.core.arclength import MotionPath
     from pathpace.core.timing import Timing
 
     mover = keyed_mover("PathPace")
     plan_options = dict(orientation="TANGENT", **NOTES_EASE)
-    path = bake._read_path(mover, bake.resolve_options(plan_options)).curve
+    options = BakeOptions(**plan_options)
+    path = planning.source_curve(sources.bake_source(mover, options, bpy.context.scene), options)
     timing = Timing.ease(22, 67, accel_end=34, decel_start=34, shape="parabolic")
     motion = MotionPath(path, timing)
     frames = np.arange(22.0, 68.0)
@@ -200,7 +203,7 @@ def demo_notes_example(out):
     summary = api.bake_path(mover, **plan_options)
     pathpace_seconds = time.perf_counter() - started
     by_index = {fc.array_index: fc for fc in compat.action_fcurves(mover) if fc.data_path == "location"}
-    ours = np.column_stack([fcurve_io.evaluate_bulk(by_index[i], frames) for i in range(3)])
+    ours = np.column_stack([sources.evaluate_fcurve(by_index[i], frames) for i in range(3)])
 
     curve_object = bezier_curve_object("NotesPath", path)
     theirs, follow_seconds = follow_path_bake(curve_object, timing, frames)

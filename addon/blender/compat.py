@@ -19,8 +19,6 @@ FCURVE_GROUP_NAME_ARGUMENT = BLENDER_VERSION >= (5, 0, 0)  # fcurve_ensure_for_d
 
 # Keyframe.handle_left_type enum order (identical in every supported version).
 HANDLE_TYPES = ("FREE", "ALIGNED", "VECTOR", "AUTO", "AUTO_CLAMPED")
-INTERPOLATION_BEZIER = 2  # Keyframe.interpolation enum index: CONSTANT 0, LINEAR 1, BEZIER 2
-INTERPOLATION_LINEAR = 1
 
 
 def version_string():

@@ -29,7 +29,7 @@ class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
             self.report({"WARNING"}, "No selected F-curves")
             return {"CANCELLED"}
         try:
-            summary = api.interpolate_fcurves(fcurves, **properties.interpolate_fcurves_options(self))
+            summary = api.interpolate(fcurves, properties.interpolate_fcurves_options(self))
         except ValueError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}
@@ -82,8 +82,7 @@ class PATHPACE_OT_bake_path(bpy.types.Operator):
             options = properties.bake_path_options(self, self.properties.is_property_set)
             window_manager.progress_begin(0, 1000)
             try:
-                summaries = api.bake_paths(targets, progress=lambda f: window_manager.progress_update(int(1000 * f)),
-                                           **options)
+                summaries = api.bake(targets, options, progress=lambda f: window_manager.progress_update(int(1000 * f)))
             finally:
                 window_manager.progress_end()
         except ValueError as error:

@@ -1,51 +1,72 @@
 """Property definitions, written once: each operator takes them as its own (redo panel) and the
-scene keeps a copy (``scene.pathpace``) that the sidebar panels show and pass to the operators."""
+scene keeps a copy (``scene.pathpace``) that the sidebar panels show and pass to the operators.
+
+Enum items are derived from the option tables of ``pathpace.core.options`` (the names) and the
+texts below (what the interface shows for each name); defaults are the dataclasses' defaults.
+A name without a text fails at import, so a new option cannot reach the interface unexplained."""
 
 import math
 
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
 
-from . import bake
+from ..core import options as tables
+from ..core.options import MIN_STEP, BakeOptions, InterpolateOptions
 
-INTERPOLATION_METHODS = [
+def _texts(rows):
+    """{name: (label, description)} from rows (name, label, description)."""
+    return {name: (label, description) for name, label, description in rows}
+
+
+def _items(table, texts):
+    """EnumProperty items (identifier, label, description) for every name of ``table``, in its order."""
+    return [(name, *texts[name]) for name in table]
+
+
+INTERPOLATION_METHOD_TEXTS = _texts([
     ("CATMULL_ROM", "Catmull-Rom", "Local C1 spline through the keys; tangents from the neighbouring keys (tension: Cardinal)"),
     ("NATURAL", "Natural Cubic", "Global C2 spline through the keys (one tridiagonal solve)"),
     ("KOCHANEK_BARTELS", "Kochanek-Bartels", "Spline through the keys with tension, continuity and bias"),
     ("MONOTONE", "Monotone", "Through the keys without overshoot: never leaves the keyed range between two keys"),
     ("B_SPLINE", "B-Spline", "C2 smoothing approximation: moves the inner keys onto the smoothed curve "
                              "(first and last key stay)"),
-]
-END_CONDITIONS = [
+])
+INTERPOLATION_METHODS = _items(tables.FCURVE_METHODS, INTERPOLATION_METHOD_TEXTS)
+END_CONDITION_TEXTS = _texts([
     ("natural", "Natural", "Second derivative zero at the first and last key"),
     ("clamped", "Clamped", "The slopes of the outer handles at the first and last key (joins the curve outside)"),
     ("not_a_knot", "Not-a-Knot", "Third derivative continuous at the second and second-to-last key"),
-]
-SCOPES = [
+])
+END_CONDITIONS = _items(tables.FCURVE_END_CONDITIONS, END_CONDITION_TEXTS)
+SCOPE_TEXTS = _texts([
     ("SELECTED", "Selected Keys", "Every run of two or more consecutive selected keys"),
     ("ALL", "All Keys", "All keys of each F-curve"),
-]
-OUTPUTS = [
+])
+SCOPES = _items(tables.SCOPES, SCOPE_TEXTS)
+OUTPUT_TEXTS = _texts([
     ("HANDLES", "Exact Handles", "Set Bezier handles so Blender's curve is the spline; keys stay editable"),
     ("BAKE", "Bake", "Replace the keys by LINEAR samples of the spline every Step frames"),
-]
+])
+OUTPUTS = _items(tables.OUTPUTS, OUTPUT_TEXTS)
 
 
 def interpolate_fcurves_properties():
-    """Fresh property definitions for the F-curve interpolation options (name -> bpy.props)."""
+    """Fresh property definitions for the F-curve interpolation options (name -> bpy.props);
+    names and defaults are ``InterpolateOptions``'."""
+    d = InterpolateOptions()
     return {
-        "method": EnumProperty(name="Method", items=INTERPOLATION_METHODS, default="CATMULL_ROM"),
-        "scope": EnumProperty(name="Keys", items=SCOPES, default="SELECTED"),
-        "output": EnumProperty(name="Output", items=OUTPUTS, default="HANDLES"),
-        "step": FloatProperty(name="Step", default=1.0, min=1e-3, soft_max=10.0,
+        "method": EnumProperty(name="Method", items=INTERPOLATION_METHODS, default=d.method),
+        "scope": EnumProperty(name="Keys", items=SCOPES, default=d.scope),
+        "output": EnumProperty(name="Output", items=OUTPUTS, default=d.output),
+        "step": FloatProperty(name="Step", default=d.step, min=MIN_STEP, soft_max=10.0,
                               description="Frames between baked samples (subframes allowed)"),
-        "tension": FloatProperty(name="Tension", default=0.0, soft_min=-1.0, soft_max=1.0,
+        "tension": FloatProperty(name="Tension", default=d.tension, soft_min=-1.0, soft_max=1.0,
                                  description="0 is Catmull-Rom; 1 flattens the tangents"),
-        "continuity": FloatProperty(name="Continuity", default=0.0, soft_min=-1.0, soft_max=1.0,
+        "continuity": FloatProperty(name="Continuity", default=d.continuity, soft_min=-1.0, soft_max=1.0,
                                     description="Kochanek-Bartels: corners (-1) to overshooting curves (+1)"),
-        "bias": FloatProperty(name="Bias", default=0.0, soft_min=-1.0, soft_max=1.0,
+        "bias": FloatProperty(name="Bias", default=d.bias, soft_min=-1.0, soft_max=1.0,
                               description="Kochanek-Bartels: favour the previous (+1) or next (-1) key"),
-        "end": EnumProperty(name="Ends", items=END_CONDITIONS, default="natural"),
+        "end": EnumProperty(name="Ends", items=END_CONDITIONS, default=d.end),
     }
 
 
@@ -53,8 +74,8 @@ INTERPOLATE_FCURVES_OPTIONS = tuple(interpolate_fcurves_properties())
 
 
 def interpolate_fcurves_options(source):
-    """The API keywords from an operator or settings group holding those properties."""
-    return {name: getattr(source, name) for name in INTERPOLATE_FCURVES_OPTIONS}
+    """The ``InterpolateOptions`` of an operator or settings group holding those properties."""
+    return InterpolateOptions(**{name: getattr(source, name) for name in INTERPOLATE_FCURVES_OPTIONS})
 
 
 def draw_interpolate_fcurves_options(layout, source):
@@ -79,56 +100,59 @@ def copy_options(source, target, names):
         setattr(target, name, getattr(source, name))
 
 
-def _items(pairs):
-    return [(identifier, name, description) for identifier, name, description in pairs]
-
-
-BAKE_SOURCES = [
+BAKE_SOURCES_TEXTS = _texts([
     ("KEYFRAMES", "Keyframes", "The path through the object's own location keys"),
     ("CURVE", "Curve Object", "A curve object's spline, in world space, evaluated exactly from its control points"),
-]
-BAKE_INTERPOLATIONS = [
+])
+BAKE_SOURCES = _items(tables.SOURCES, BAKE_SOURCES_TEXTS)
+BAKE_INTERPOLATIONS_TEXTS = _texts([
     ("CATMULL_ROM", "Catmull-Rom", "Local C1 spline through the keyed positions (alpha sets the knots)"),
     ("NATURAL", "Natural Cubic", "Global C2 spline through the keyed positions"),
     ("KOCHANEK_BARTELS", "Kochanek-Bartels", "Tension, continuity and bias at the keyed positions"),
     ("B_SPLINE", "B-Spline", "Smooth C2 approximation guided by the keyed positions (does not pass through them)"),
     ("LINEAR", "Linear", "Straight segments between the keyed positions"),
-]
-BAKE_TIMINGS = [
+])
+BAKE_INTERPOLATIONS = _items(tables.PATH_INTERPOLATIONS, BAKE_INTERPOLATIONS_TEXTS)
+BAKE_TIMINGS_TEXTS = _texts([
     ("KEEP", "Keep Key Frames", "Keys stay at their frames; the spline runs in time between them"),
     ("CONSTANT", "Constant Speed", "Constant speed along the path from start to end frame"),
     ("EASE", "Ease In/Out", "At rest at the ends, accelerating until Accel End, decelerating from Decel Start"),
     ("CURVE", "Timing Curve", "A keyed custom property: the fraction of the path covered, or the relative speed"),
-]
-TIMING_MODES = [
+])
+BAKE_TIMINGS = _items(tables.TIMINGS, BAKE_TIMINGS_TEXTS)
+TIMING_MODES_TEXTS = _texts([
     ("FRACTION", "Fraction", "The property is the fraction of the path covered (0 at the start, 1 at the end)"),
     ("SPEED", "Speed", "The property is a relative speed, scaled so the path is covered from start to end frame"),
-]
-EASE_SHAPES = [
+])
+TIMING_MODES = _items(tables.TIMING_MODES, TIMING_MODES_TEXTS)
+EASE_SHAPES_TEXTS = _texts([
     ("sine", "Sine", "Sinusoidal acceleration and deceleration"),
     ("parabolic", "Parabolic", "Constant acceleration, constant deceleration"),
     ("cubic", "Cubic", "Smoothstep-like ease"),
     ("quintic", "Quintic", "Smootherstep-like ease, zero acceleration at rest"),
-]
-ORIENTATIONS = [
+])
+EASE_SHAPES = _items(tables.EASE_SHAPES, EASE_SHAPES_TEXTS)
+ORIENTATIONS_TEXTS = _texts([
     ("NONE", "None", "Leave the rotation channels alone"),
     ("TANGENT", "Tangent", "Forward axis along the path, up axis toward world up"),
     ("MINIMAL_TWIST", "Minimal Twist", "Rotation-minimizing frames: no twist about the path"),
     ("FRENET", "Frenet", "Up axis along the binormal (follows the curvature)"),
     ("KEYS", "Rotation Keys", "Interpolate the object's own rotation keys with quaternions"),
-]
-AXES = [(axis, axis, f"Local {axis} axis") for axis in ("X", "-X", "Y", "-Y", "Z", "-Z")]
-ROTATION_METHODS = [
+])
+ORIENTATIONS = _items(tables.ORIENTATIONS, ORIENTATIONS_TEXTS)
+AXES = [(axis, axis, f"The object's local {axis} axis") for axis in tables.AXES]
+ROTATION_METHODS_TEXTS = _texts([
     ("SLERP", "Slerp", "Piecewise spherical linear interpolation"),
     ("SQUAD", "Squad", "Shoemake's spherical quadrangle: C1 through the keys"),
     ("CATMULL_ROM", "Catmull-Rom", "Quaternion Catmull-Rom: C1 through the keys"),
-]
+])
+ROTATION_METHODS = _items(tables.ROTATION_INTERPOLATIONS, ROTATION_METHODS_TEXTS)
 
 
 def bake_path_properties():
     """Fresh property definitions for the bake options; names and defaults are the API's
-    (``bake.DEFAULTS``). Frames left unset (``is_property_set``) mean "automatic"."""
-    d = bake.DEFAULTS
+    (``BakeOptions``). Frames left unset (``is_property_set``) mean "automatic"."""
+    d = {name: getattr(BakeOptions(), name) for name in BakeOptions.names()}
     return {
         "source": EnumProperty(name="Source", items=BAKE_SOURCES, default=d["source"]),
         "curve": StringProperty(name="Curve", default=d["curve"], description="The curve object to follow"),
@@ -156,7 +180,7 @@ def bake_path_properties():
         "bank_smoothing": FloatProperty(name="Bank Smoothing", default=d["bank_smoothing"], min=0.0,
                                         description="Window in frames over which the bank angle is smoothed"),
         "rotation_interpolation": EnumProperty(name="Rotation", items=ROTATION_METHODS, default=d["rotation_interpolation"]),
-        "step": FloatProperty(name="Step", default=d["step"], min=bake.MIN_STEP, soft_max=10.0,
+        "step": FloatProperty(name="Step", default=d["step"], min=MIN_STEP, soft_max=10.0,
                               description="Frames between baked keys (subframes allowed)"),
         "new_action": BoolProperty(name="New Action", default=d["new_action"],
                                    description="Bake into a copy of the action, keeping the original"),
@@ -170,13 +194,13 @@ AUTOMATIC_WHEN_UNSET = ("frame_start", "frame_end", "accel_end", "decel_start")
 
 
 def bake_path_options(source, is_set):
-    """API keywords from an operator or settings group; ``is_set(name)`` tells which of the
+    """The ``BakeOptions`` of an operator or settings group; ``is_set(name)`` tells which of the
     automatic options were given."""
     options = {name: getattr(source, name) for name in BAKE_PATH_OPTIONS}
     for name in AUTOMATIC_WHEN_UNSET:
         if not is_set(name):
             options[name] = None
-    return options
+    return BakeOptions(**options)
 
 
 def draw_bake_path_options(layout, source):

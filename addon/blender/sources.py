@@ -1,4 +1,7 @@
-"""Reading paths out of Blender: an object's location keys, or a curve object's spline.
+"""Every read of Blender data PathPace makes: F-curve keys, an object's location and rotation
+keys, a curve object's spline, custom-property timing curves, parent spaces, and the checks
+that must pass before a bake writes anything. Everything leaves here as plain arrays or the
+bpy-free inputs of ``pathpace.core.bake``.
 
 Curve objects are read from their control points, not from Blender's tessellation: Bezier
 splines are cubic Bezier chains as they stand; poly splines are straight segments; NURBS of
@@ -6,12 +9,55 @@ order 2 to 4 with unit weights convert exactly (see ``nurbs``). The world matrix
 the control points, which is exact because Bezier curves are affinely invariant.
 """
 
+import math
 from dataclasses import dataclass
 
+import bpy
 import numpy as np
 
-from . import compat, fcurves as fcurve_io
-from ..core import nurbs, splines
+from . import compat
+from ..core import keyframes, nurbs, splines
+from ..core.bake import ObjectState, PathSource, RotationKeys
+from ..core.keyframes import Keys
+
+
+# ---- F-curves ------------------------------------------------------------------------------
+
+
+def read_keys(fcurve):
+    """The F-curve's keys as float64 arrays (Blender stores float32), in one bulk read each."""
+    points = fcurve.keyframe_points
+    n = len(points)
+
+    def vectors(attribute):
+        flat = np.empty(2 * n, dtype=np.float32)
+        points.foreach_get(attribute, flat)
+        return flat.reshape(n, 2).astype(np.float64)
+
+    select = np.empty(n, dtype=bool)
+    points.foreach_get("select_control_point", select)
+    interpolation = np.empty(n, dtype=np.int32)
+    points.foreach_get("interpolation", interpolation)
+    return Keys(vectors("co"), vectors("handle_left"), vectors("handle_right"), select, interpolation)
+
+
+def can_evaluate_in_bulk(fcurve):
+    """True when ``core.keyframes.evaluate_keys`` reproduces Blender's evaluation of ``fcurve``:
+    no modifiers, and only CONSTANT / LINEAR / BEZIER keys."""
+    if len(fcurve.modifiers) or len(fcurve.keyframe_points) == 0:
+        return False
+    interpolation = np.empty(len(fcurve.keyframe_points), dtype=np.int32)
+    fcurve.keyframe_points.foreach_get("interpolation", interpolation)
+    return bool(np.all(np.isin(interpolation, keyframes.BULK_INTERPOLATIONS)))
+
+
+def evaluate_fcurve(fcurve, frames):
+    """Values of ``fcurve`` at ``frames`` (M,), as Blender's ``fcurve.evaluate`` computes them:
+    in bulk where :func:`can_evaluate_in_bulk`, otherwise by Blender per frame."""
+    frames = np.asarray(frames, dtype=np.float64)
+    if not can_evaluate_in_bulk(fcurve):
+        return np.array([fcurve.evaluate(float(f)) for f in frames])
+    return keyframes.evaluate_keys(read_keys(fcurve), frames, linear_extrapolation=fcurve.extrapolation == "LINEAR")
 
 
 @dataclass
@@ -54,7 +100,7 @@ def keyed_channels(obj, data_path, count, defaults):
         if fc is None or not len(fc.keyframe_points):
             values[:, i] = defaults[i]
         else:
-            values[:, i] = fcurve_io.evaluate_bulk(fc, frames)
+            values[:, i] = evaluate_fcurve(fc, frames)
     return frames, values
 
 
@@ -122,3 +168,128 @@ def path_from_curve(curve_object, spline_index=0):
     else:
         raise ValueError(f"spline type {spline.type} is not supported")
     return CurvePath(curve, cyclic, spline.type)
+
+
+# ---- what a bake reads ---------------------------------------------------------------------
+
+
+def bake_source(obj, options, scene):
+    """The :class:`~pathpace.core.bake.PathSource` of ``obj``'s bake with ``options``."""
+    scene_range = (float(scene.frame_start), float(scene.frame_end))
+    if options.source == "KEYFRAMES":
+        keyed = path_from_keys(obj)
+        return PathSource(obj.name, key_frames=keyed.frames, key_points=keyed.points, scene_range=scene_range)
+    name = options.curve
+    curve_object = bpy.data.objects.get(name) if name else None
+    if curve_object is None:
+        raise ValueError(f"no curve object named {name!r}" if name else "source CURVE needs a curve object (curve=...)")
+    if curve_object == obj:
+        raise ValueError(f"object '{obj.name}' cannot follow itself")
+    return PathSource(obj.name, curve=path_from_curve(curve_object, int(options.spline_index)).curve,
+                      scene_range=scene_range)
+
+
+def object_state(obj):
+    """The baked object's current transform, as far as its channel values depend on it."""
+    return ObjectState(obj.rotation_mode, tuple(obj.rotation_quaternion), tuple(obj.rotation_euler),
+                       tuple(obj.delta_location), tuple(obj.delta_rotation_quaternion), tuple(obj.delta_rotation_euler))
+
+
+def rotation_keys(obj):
+    """The object's own rotation keys in its rotation mode (:class:`~pathpace.core.bake.RotationKeys`)."""
+    mode = obj.rotation_mode
+    if mode == "QUATERNION":
+        frames, values = keyed_channels(obj, "rotation_quaternion", 4, tuple(obj.rotation_quaternion))
+    elif mode == "AXIS_ANGLE":
+        frames, values = keyed_channels(obj, "rotation_axis_angle", 4, tuple(obj.rotation_axis_angle))
+    else:
+        frames, values = keyed_channels(obj, "rotation_euler", 3, tuple(obj.rotation_euler))
+    return RotationKeys(frames, values, mode)
+
+
+def property_values(obj, name, frames):
+    """The keyed custom property ``name`` of ``obj`` at ``frames`` (timing CURVE)."""
+    data_path = f'["{name}"]'
+    for fcurve in compat.action_fcurves(obj):
+        if fcurve.data_path == data_path:
+            return evaluate_fcurve(fcurve, frames)
+    raise ValueError(f"timing CURVE reads the F-curve of the custom property {name!r} of '{obj.name}', "
+                     f"which has none (add the property and key it)")
+
+
+def check_writable(obj, options):
+    """Locked F-curves are never written: refuse before anything changes."""
+    if options.new_action:
+        return  # the bake goes into a fresh copy
+    paths = {"location"}
+    if options.orientation != "NONE":
+        paths.add(object_state(obj).rotation_path)
+    locked = [f"{fc.data_path}[{fc.array_index}]" for fc in compat.action_fcurves(obj) if fc.data_path in paths and fc.lock]
+    if locked:
+        raise ValueError(f"F-curve(s) {', '.join(locked)} of '{obj.name}' are locked; unlock them to bake")
+
+
+def bake_warnings(obj, options):
+    """What the user should know before the bake changes ``obj``."""
+    warnings = []
+    active = [c.name for c in obj.constraints if not c.mute and c.influence > 0]
+    if active:
+        warnings.append(f"constraint(s) {', '.join(active)} on '{obj.name}' act on top of the baked channels")
+    action = compat.assigned_action(obj)
+    if action is not None and action.users > 1 and not options.new_action:
+        warnings.append(f"action '{action.name}' has {action.users} users: the bake changes it for all of them")
+    return warnings
+
+
+def _animation_data_moves(datablock):
+    anim = getattr(datablock, "animation_data", None) if datablock is not None else None
+    return anim is not None and (anim.action is not None or len(anim.drivers) or len(anim.nla_tracks))
+
+
+def parent_chain_is_static(obj):
+    """True only when nothing can move obj's parent space over time: an OBJECT parent chain
+    without animation (object, data or shape keys), drivers, NLA or constraints (object or pose).
+    Anything else (bone and vertex parents included) is sampled frame by frame."""
+    child, parent = obj, obj.parent
+    while parent is not None:
+        if child.parent_type != "OBJECT" or len(parent.constraints):
+            return False
+        data = parent.data
+        for datablock in (parent, data, getattr(data, "shape_keys", None)):
+            if _animation_data_moves(datablock):
+                return False
+        if parent.pose is not None and any(len(bone.constraints) for bone in parent.pose.bones):
+            return False
+        child, parent = parent, parent.parent
+    return True
+
+
+def _parent_space(obj):
+    """P with world = P @ basis: matrix_world @ matrix_basis^-1, which covers every parent type
+    (object, bone, vertex) and matrix_parent_inverse."""
+    try:
+        return np.array(obj.matrix_world) @ np.linalg.inv(np.array(obj.matrix_basis))
+    except np.linalg.LinAlgError:
+        raise ValueError(f"object '{obj.name}' has a zero scale: its parent space cannot be computed") from None
+
+
+def parent_matrices(obj, frames, scene, progress=None):
+    """P(f) per baked frame, (F, 4, 4), or one (4, 4) when it cannot change. A moving parent
+    chain is sampled with ``scene.frame_set`` per frame, the scene's frame restored afterwards."""
+    if obj.parent is None:
+        return np.eye(4)
+    if parent_chain_is_static(obj):
+        return _parent_space(obj)
+    current = (scene.frame_current, scene.frame_subframe)
+    matrices = np.empty((len(frames), 4, 4))
+    try:
+        for n, frame in enumerate(frames):
+            whole = math.floor(frame)
+            scene.frame_set(int(whole), subframe=float(frame - whole))
+            # The object's own animation is what the bake replaces; only its parent chain matters.
+            matrices[n] = _parent_space(obj)
+            if progress is not None and n % 64 == 0:
+                progress(n / len(frames))
+    finally:
+        scene.frame_set(current[0], subframe=current[1])
+    return matrices

@@ -14,29 +14,52 @@ and the handles are its exact 2-D Bezier control points. Phantom points reflecte
 (p_{-1} = 2 p_0 - p_1, the notes' "phantom control points") keep the first and last key in place.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 
 from . import splines
+from .options import FCURVE_METHODS
 
-METHODS = ("CATMULL_ROM", "NATURAL", "KOCHANEK_BARTELS", "MONOTONE", "B_SPLINE")
 # Methods whose curve passes through the keys (keys keep frame and value).
-INTERPOLATING = ("CATMULL_ROM", "NATURAL", "KOCHANEK_BARTELS", "MONOTONE")
-END_CONDITIONS = ("natural", "clamped", "not_a_knot")
+INTERPOLATING = tuple(method for method in FCURVE_METHODS if method != "B_SPLINE")
 
 # Newton iterations for solving frame(u) = t on a Bezier segment whose frame coordinate is
 # monotonic; safeguarded by bisection bounds, 8 steps reach float64 round-off from the linear guess.
 BEZIER_SOLVE_ITERATIONS = 8
 
+# Blender's Keyframe.interpolation enum indices (the order of rna_enum_beztriple_interpolation_mode_items).
+INTERPOLATION_CONSTANT = 0
+INTERPOLATION_LINEAR = 1
+INTERPOLATION_BEZIER = 2
+
 
 @dataclass
-class BezierKeys:
-    """A stretch of keys as Blender stores a Bezier F-curve: (K, 2) arrays of (frame, value)."""
+class Keys:
+    """Keyframes as Blender stores a Bezier F-curve: (K, 2) arrays of (frame, value), float64.
+
+    Read from an F-curve (``pathpace.blender.sources.read_keys``) every field is set; a stretch
+    computed by :func:`stretch_as_bezier` sets positions and the inner handles only (its outer
+    handles are NaN: the stretch does not change them).
+    """
 
     co: np.ndarray
-    handle_left: np.ndarray   # rows 1..K-1 are set (row 0: the stretch's outer handle, untouched)
-    handle_right: np.ndarray  # rows 0..K-2 are set (row K-1: outer handle, untouched)
+    handle_left: np.ndarray
+    handle_right: np.ndarray
+    select: Optional[np.ndarray] = None         # (K,) bool: the key's control point is selected
+    interpolation: Optional[np.ndarray] = None  # (K,) int32 Keyframe.interpolation enum index
+
+    @property
+    def frames(self):
+        return self.co[:, 0]
+
+    @property
+    def values(self):
+        return self.co[:, 1]
+
+    def __len__(self):
+        return len(self.co)
 
 
 def channel_curve(method, frames, values, *, tension=0.0, continuity=0.0, bias=0.0, end="natural",
@@ -53,14 +76,12 @@ def channel_curve(method, frames, values, *, tension=0.0, continuity=0.0, bias=0
     if method == "KOCHANEK_BARTELS":
         return splines.KochanekBartels(values, frames, tension=tension, continuity=continuity, bias=bias)
     if method == "NATURAL":
-        if end not in END_CONDITIONS:
-            raise ValueError(f"unknown end condition {end!r} (expected one of {', '.join(END_CONDITIONS)})")
         if end == "clamped":
             return splines.NaturalCubic(values, frames, end="clamped", start_tangent=start_slope, end_tangent=end_slope)
         return splines.NaturalCubic(values, frames, end=end)
     if method == "MONOTONE":
         return splines.MonotoneCubic(values, frames)
-    raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
+    raise ValueError(f"{method!r} is not an interpolating method (expected one of {', '.join(INTERPOLATING)})")
 
 
 def bspline_curve(frames, values):
@@ -103,11 +124,11 @@ def stretch_as_bezier(method, frames, values, **options):
         co = np.vstack([segments[:, 0], segments[-1:, 3]])
         right = np.vstack([segments[:, 1], [[np.nan, np.nan]]])
         left = np.vstack([[[np.nan, np.nan]], segments[:, 2]])
-        return BezierKeys(co, left, right)
+        return Keys(co, left, right)
     curve = channel_curve(method, frames, values, **options)
     right, left = exact_handles(curve)
     co = np.column_stack([frames, values]).astype(np.float64)
-    return BezierKeys(co, np.vstack([[[np.nan, np.nan]], left]), np.vstack([right, [[np.nan, np.nan]]]))
+    return Keys(co, np.vstack([[[np.nan, np.nan]], left]), np.vstack([right, [[np.nan, np.nan]]]))
 
 
 def solve_bezier_frames(p0, p1, p2, p3, t):
@@ -162,3 +183,139 @@ def sample_frames(first, last, step):
         frames[-1] = last
         return frames
     return np.append(frames, last)
+
+
+# ---- Blender's own evaluation of Bezier F-curves, in bulk ------------------------------------
+
+
+def corrected_handles(k1, h1, h2, k2):
+    """Blender's BKE_fcurve_correct_bezpart: a handle reaching past the neighbouring key in frame
+    is shrunk (towards its key, keeping its direction) to the segment's length, which keeps the
+    frame coordinate monotonic. Each handle is clamped on its own. Arrays (S, 2)."""
+    length = (k2[:, 0] - k1[:, 0])[:, None]
+    d1, d2 = k1 - h1, k2 - h2
+    reach1, reach2 = np.abs(d1[:, :1]), np.abs(d2[:, :1])
+    f1 = np.where(reach1 > length, length / np.where(reach1 > 0, reach1, 1.0), 1.0)
+    f2 = np.where(reach2 > length, length / np.where(reach2 > 0, reach2, 1.0), 1.0)
+    return k1 - f1 * d1, k2 - f2 * d2
+
+
+# Interpolation modes evaluate_keys reproduces.
+BULK_INTERPOLATIONS = (INTERPOLATION_CONSTANT, INTERPOLATION_LINEAR, INTERPOLATION_BEZIER)
+
+
+def _extrapolation_slope(keys, linear_extrapolation, endpoint, neighbour, handle):
+    """Slope Blender extrapolates with beyond an end key (fcurve_eval_keyframes_extrapolate):
+    zero for CONSTANT extrapolation or a CONSTANT end key; towards the neighbouring key for a
+    LINEAR end key; along the end key's outer handle for a BEZIER one."""
+    mode = keys.interpolation[endpoint]
+    if not linear_extrapolation or mode == INTERPOLATION_CONSTANT or len(keys) < 2:
+        return 0.0
+    key = keys.co[endpoint]
+    towards = keys.co[neighbour] if mode == INTERPOLATION_LINEAR else handle
+    dx = towards[0] - key[0]
+    return 0.0 if dx == 0 else (towards[1] - key[1]) / dx
+
+
+def evaluate_keys(keys, frames, *, linear_extrapolation=False):
+    """Values of an F-curve with ``keys`` (sorted by frame, interpolation CONSTANT / LINEAR /
+    BEZIER, no modifiers) at ``frames`` (M,), as Blender's ``fcurve.evaluate`` computes them:
+    Bezier segments with Blender's handle correction, solved for their parameter by safeguarded
+    Newton; ``linear_extrapolation`` is ``fcurve.extrapolation == 'LINEAR'``."""
+    frames = np.asarray(frames, dtype=np.float64)
+    co = keys.co
+    n = len(co)
+    values = np.empty_like(frames)
+    before, after = frames <= co[0, 0], frames >= co[-1, 0]
+    for side, endpoint, neighbour, handle in ((before, 0, 1, keys.handle_left[0]),
+                                              (after, n - 1, n - 2, keys.handle_right[-1])):
+        slope = _extrapolation_slope(keys, linear_extrapolation, endpoint, neighbour, handle)
+        values[side] = co[endpoint, 1] + slope * (frames[side] - co[endpoint, 0])
+    inside = ~(before | after)
+    if n < 2 or not inside.any():
+        return values
+    t = frames[inside]
+    k = np.clip(np.searchsorted(co[:, 0], t, side="right") - 1, 0, n - 2)
+    k1, k2 = co[k], co[k + 1]
+    mode = keys.interpolation[k]
+    result = np.where(mode == INTERPOLATION_CONSTANT, k1[:, 1], 0.0)
+    linear = mode == INTERPOLATION_LINEAR
+    result[linear] = k1[linear, 1] + (k2[linear, 1] - k1[linear, 1]) * (t[linear] - k1[linear, 0]) / (
+        k2[linear, 0] - k1[linear, 0])
+    bezier = mode == INTERPOLATION_BEZIER
+    if bezier.any():
+        kb = k[bezier]
+        p0, p3 = co[kb], co[kb + 1]
+        p1, p2 = corrected_handles(p0, keys.handle_right[kb], keys.handle_left[kb + 1], p3)
+        result[bezier] = solve_bezier_frames(p0, p1, p2, p3, t[bezier])
+    values[inside] = result
+    return values
+
+
+# ---- planning an F-curve interpolation -------------------------------------------------------
+
+
+@dataclass
+class FCurvePlan:
+    """What an interpolation writes into one F-curve.
+
+    HANDLES output: ``keys`` is the whole curve with every stretch's keys and inner handles
+    replaced and ``changed`` marks the keys that get FREE handles. BAKE output: ``bakes`` holds,
+    per stretch, the sample frames and values; the stretch's end keys stay (only the samples
+    between them are written), so the curve beyond them keeps its shape.
+    """
+
+    keys: Keys
+    changed: np.ndarray
+    bakes: list = field(default_factory=list)
+
+    @property
+    def keys_changed(self):
+        if self.bakes:
+            return sum(len(frames) - 2 for frames, _ in self.bakes)
+        return int(self.changed.sum())
+
+
+def _outer_slope(key, handle):
+    """Slope of a key's handle (value units per frame), 0 for a handle without frame extent."""
+    dx = key[0] - handle[0]
+    return 0.0 if dx == 0 else (key[1] - handle[1]) / dx
+
+
+def plan_interpolation(keys, options):
+    """The :class:`FCurvePlan` making an F-curve with ``keys`` follow ``options.method``'s curve
+    (``options``: :class:`~pathpace.core.options.InterpolateOptions`), or None when fewer than
+    2 consecutive keys are in scope. ``keys`` are not modified. Errors name the stretch."""
+    mask = keys.select if options.scope == "SELECTED" else np.ones(len(keys), dtype=bool)
+    runs = stretches(mask)
+    if not runs:
+        return None
+    keys = Keys(keys.co.copy(), keys.handle_left.copy(), keys.handle_right.copy(), keys.select,
+                keys.interpolation.copy())
+    plan = FCurvePlan(keys, np.zeros(len(keys), dtype=bool))
+    method = options.method
+    curve_options = dict(tension=options.tension, continuity=options.continuity, bias=options.bias,
+                         end=options.end)
+    for first, last in runs:
+        span = slice(first, last + 1)
+        frames, values = keys.frames[span], keys.values[span]
+        run_options = dict(curve_options)
+        if method == "NATURAL" and options.end == "clamped":
+            # Clamped ends take the slopes of the stretch's outer handles: it joins the curve outside.
+            run_options.update(start_slope=_outer_slope(keys.co[first], keys.handle_left[first]),
+                               end_slope=_outer_slope(keys.co[last], keys.handle_right[last]))
+        try:
+            if options.output == "BAKE":
+                sample = sample_frames(frames[0], frames[-1], float(options.step))
+                plan.bakes.append((sample, sample_stretch(method, frames, values, sample, **run_options)))
+                continue
+            stretch = stretch_as_bezier(method, frames, values, **run_options)
+        except ValueError as error:
+            raise ValueError(f"keys {first}..{last}: {error}") from None
+        keys.co[span] = stretch.co
+        keys.handle_right[first:last] = stretch.handle_right[:-1]
+        keys.handle_left[first + 1:last + 1] = stretch.handle_left[1:]
+        keys.interpolation[first:last] = INTERPOLATION_BEZIER
+        plan.changed[span] = True
+    return plan
+

@@ -10,7 +10,9 @@ from mathutils import Matrix, Vector, geometry
 
 from conftest import action_state, assert_same_state, fcurve_state, keyed_object, select_only  # noqa: F401
 from pathpace import api
-from pathpace.blender import bake, compat, fcurves as fcurve_io
+from pathpace.blender import compat, sources
+from pathpace.core import bake as planning
+from pathpace.core.options import BakeOptions
 from pathpace.core.arclength import ArcLength
 from pathpace.core.splines import CatmullRom
 
@@ -34,7 +36,18 @@ def keyed_path(name, frames, points, **kw):
 def baked(obj, data_path, count, frames):
     """Blender's evaluation of the baked channels at ``frames``: (F, count)."""
     by_index = {fc.array_index: fc for fc in compat.action_fcurves(obj) if fc.data_path == data_path}
-    return np.column_stack([fcurve_io.evaluate_bulk(by_index[i], frames) for i in range(count)])
+    return np.column_stack([sources.evaluate_fcurve(by_index[i], frames) for i in range(count)])
+
+
+def plan_bake(obj, **options):
+    """The plan ``api.bake_path(obj, **options)`` would write."""
+    return api.plan_bakes([obj], BakeOptions(**options))[0]
+
+
+def path_of(obj, **options):
+    """The path a bake of ``obj`` with ``options`` follows, as a curve."""
+    options = BakeOptions(**options)
+    return planning.source_curve(sources.bake_source(obj, options, bpy.context.scene), options)
 
 
 def distance_to_polyline(points, polyline):
@@ -50,9 +63,9 @@ def distance_to_polyline(points, polyline):
 def test_the_notes_example(scene):
     obj = keyed_path("Notes", NOTES_FRAMES, NOTES_POINTS)
     # The path through the keys, and its dense bake, before baking replaces the keys.
-    path = bake._read_path(obj, bake.resolve_options(NOTES_EASE)).curve
-    dense = bake.plan_bake(obj, step=0.05, **NOTES_EASE).channels["location"]
-    plan = bake.plan_bake(obj, **NOTES_EASE)
+    path = path_of(obj, **NOTES_EASE)
+    dense = plan_bake(obj, step=0.05, **NOTES_EASE).channels["location"]
+    plan = plan_bake(obj, **NOTES_EASE)
     summary = api.bake_path(obj, orientation="TANGENT", **NOTES_EASE)
     frames = np.arange(22.0, 67.5, 1.0)
     np.testing.assert_array_equal(summary.frames, frames)
@@ -75,7 +88,7 @@ def test_constant_speed_has_equal_arc_length_steps(scene):
     frames = np.array([1.0, 13.0, 20.0, 41.0, 55.0, 80.0])
     points = rng.uniform(-4, 4, size=(6, 3))
     obj = keyed_path("Constant", frames, points)
-    plan = bake.plan_bake(obj, timing="CONSTANT", interpolation="CATMULL_ROM", alpha=0.5)
+    plan = plan_bake(obj, timing="CONSTANT", interpolation="CATMULL_ROM", alpha=0.5)
     # Independent check: the same centripetal Catmull-Rom, each baked position's parameter found
     # by Newton on |P(t) - x|^2, then the arc length between consecutive positions.
     curve = CatmullRom(points, alpha=0.5)
@@ -118,7 +131,6 @@ def test_bezier_curve_source_matches_blenders_interpolate_bezier(scene):
     left, right = points + rng.normal(size=(4, 3)), points + rng.normal(size=(4, 3))
     transform = Matrix.Translation((1, 2, 3)) @ Matrix.Rotation(0.7, 4, "Z") @ Matrix.Scale(1.5, 4)
     curve_obj = bezier_curve_object("BezierPath", points, left, right, matrix=transform)
-    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj, 0).curve
     world = curve_obj.matrix_world
     resolution = 33
@@ -140,7 +152,7 @@ def test_cyclic_bezier_circle_closes_at_constant_speed(scene):
     circle = bpy.context.active_object
     circle.name = "Circle"
     mover = empty("Orbiter")
-    plan = bake.plan_bake(mover, source="CURVE", curve="Circle", timing="CONSTANT", frame_start=1, frame_end=121)
+    plan = plan_bake(mover, source="CURVE", curve="Circle", timing="CONSTANT", frame_start=1, frame_end=121)
     p = plan.channels["location"]
     np.testing.assert_allclose(p[0], p[-1], atol=1e-9)
     radii = np.linalg.norm(p[:, :2], axis=1)
@@ -173,7 +185,6 @@ def assert_follows_tessellation(curve_obj):
     evaluated = curve_obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
     tessellated = np.array([tuple(v.co) for v in evaluated.to_mesh().vertices])
     evaluated.to_mesh_clear()
-    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj, 0).curve
     # Sampled densely and at every knot, so corners of a poly spline are vertices too.
     polyline = path.evaluate(np.union1d(np.linspace(*path.domain, 20000), path.knots))
@@ -198,7 +209,7 @@ def test_quaternion_orientation_has_no_sign_flips_and_faces_along_the_path(scene
     summary = api.bake_path(obj, timing="CONSTANT", orientation="MINIMAL_TWIST", forward_axis="Y", up_axis="Z")
     q = baked(obj, "rotation_quaternion", 4, summary.frames)
     assert np.all(np.einsum("ij,ij->i", q[1:], q[:-1]) > 0)
-    plan = bake.plan_bake(obj, timing="CONSTANT", orientation="MINIMAL_TWIST")
+    plan = plan_bake(obj, timing="CONSTANT", orientation="MINIMAL_TWIST")
     from pathpace.core import transforms
     forward = transforms.quaternions_to_matrices(plan.channels["rotation_quaternion"])[:, :, 1]
     velocity = np.gradient(plan.channels["location"], plan.frames, axis=0)
@@ -276,7 +287,6 @@ def test_child_of_an_animated_rotated_parent_follows_the_curve_in_world_space(sc
     child.rotation_mode = "QUATERNION"
     summary = api.bake_path(child, source="CURVE", curve="WorldPath", timing="CONSTANT", frame_start=1, frame_end=50,
                             orientation="TANGENT")
-    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj).curve
     plan_world = ArcLength(path)
     expected = path.evaluate(plan_world.parameter(np.linspace(0, 1, 50) * plan_world.length))
@@ -301,11 +311,12 @@ def test_bad_input_reports_and_changes_nothing(scene):
         (dict(interpolation="B_SPLINE", timing="KEEP"), "B_SPLINE approximates"),
         (dict(step=0), "step must be at least"),
         (dict(forward_axis="Z", up_axis="-Z"), "different axes"),
-        (dict(smoothness=1), "unknown bake option"),
     ]
     for options, message in cases:
         with pytest.raises(ValueError, match=message):
             api.bake_path(obj, **options)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'smoothness'"):
+        api.bake_path(obj, smoothness=1)
     select_only(obj)
     # An operator that reports an error raises RuntimeError in a script, with the report's text.
     with pytest.raises(RuntimeError, match="accel_end must not come after decel_start"):
@@ -332,12 +343,12 @@ def test_timing_curve_property_as_fraction_and_speed(scene):
     fcurve.keyframe_points.add(3)
     fcurve.keyframe_points.foreach_set("co", np.array([22, 0.0, 50, 0.8, 67, 1.0], dtype=np.float32))
     fcurve.update()
-    plan = bake.plan_bake(obj, timing="CURVE", timing_mode="FRACTION")
-    arc = ArcLength(bake._read_path(obj, bake.resolve_options({"timing": "CURVE"})).curve)
-    fraction_at = fcurve_io.evaluate_bulk(fcurve, plan.frames)
+    plan = plan_bake(obj, timing="CURVE", timing_mode="FRACTION")
+    arc = ArcLength(path_of(obj, timing="CURVE"))
+    fraction_at = sources.evaluate_fcurve(fcurve, plan.frames)
     np.testing.assert_allclose(plan.channels["location"],
                                arc.curve.evaluate(arc.parameter(fraction_at * arc.length)), atol=1e-9)
-    speed_plan = bake.plan_bake(obj, timing="CURVE", timing_mode="SPEED")
+    speed_plan = plan_bake(obj, timing="CURVE", timing_mode="SPEED")
     np.testing.assert_allclose(speed_plan.channels["location"][[0, -1]], NOTES_POINTS[[0, -1]], atol=1e-9)
 
 
@@ -390,7 +401,6 @@ def test_delta_transforms_are_honoured(scene):
     mover.delta_rotation_euler = (0.0, 0.0, 1.0)
     api.bake_path(mover, source="CURVE", curve="DeltaPath", timing="CONSTANT", frame_start=1, frame_end=30,
                   orientation="TANGENT", forward_axis="Y", up_axis="Z")
-    from pathpace.blender import sources
     path = sources.path_from_curve(curve_obj).curve
     arc = ArcLength(path)
     parameters = arc.parameter(np.linspace(0, 1, 30) * arc.length)
@@ -412,7 +422,7 @@ def test_keys_orientation_stays_local_under_a_rotated_parent(scene):
     child = keyed_object("Keyed", {("rotation_euler", 0): (np.array([1.0, 40.0]), np.array([0.3, 0.3])),
                                    ("rotation_euler", 2): (np.array([1.0, 40.0]), np.array([0.0, 2.0]))})
     child.parent = parent
-    plan = bake.plan_bake(child, source="CURVE", curve="KeysPath", timing="CONSTANT", frame_start=1, frame_end=40,
+    plan = plan_bake(child, source="CURVE", curve="KeysPath", timing="CONSTANT", frame_start=1, frame_end=40,
                           orientation="KEYS", rotation_interpolation="SLERP")
     angles = plan.channels["rotation_euler"]
     np.testing.assert_allclose(angles[0], [0.3, 0.0, 0.0], atol=1e-9)
@@ -485,3 +495,24 @@ def test_nurbs_that_blender_refuses_are_refused(scene, order, endpoint, bezier, 
     with pytest.raises(ValueError, match="more point"):
         api.bake_path(mover, source="CURVE", curve="InvalidObject", timing="CONSTANT")
     assert mover.animation_data is None
+
+
+def test_api_signatures_and_properties_are_the_options():
+    import inspect
+    from dataclasses import fields
+
+    from pathpace.blender import properties
+    from pathpace.core.options import InterpolateOptions
+
+    for function, options, first in ((api.bake_path, BakeOptions, "obj"), (api.bake_paths, BakeOptions, "objects"),
+                                     (api.interpolate_fcurves, InterpolateOptions, "fcurves")):
+        parameters = inspect.signature(function).parameters
+        assert next(iter(parameters)) == first
+        declared = {name: p.default for name, p in parameters.items() if name not in (first, "progress")}
+        assert declared == {f.name: f.default for f in fields(options)}, function.__name__
+        assert all(p.kind is p.KEYWORD_ONLY for name, p in parameters.items() if name not in (first, "method"))
+        if function is not api.bake_paths:  # which refers to bake_path's documentation
+            undocumented = [f.name for f in fields(options) if f"``{f.name}" not in function.__doc__]
+            assert not undocumented, function.__name__
+    assert properties.BAKE_PATH_OPTIONS == BakeOptions.names()
+    assert properties.INTERPOLATE_FCURVES_OPTIONS == InterpolateOptions.names()

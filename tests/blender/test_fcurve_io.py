@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import evaluate_fcurve, keyed_object
-from pathpace.blender import compat, fcurves
+from pathpace.blender import compat, sources, write
 
 
 @pytest.mark.parametrize("extrapolation", ["CONSTANT", "LINEAR"])
@@ -33,16 +33,16 @@ def test_bulk_evaluation_matches_blender(scene, extrapolation, handles):
     # Blender solves for the Bezier parameter in float32; where a handle was shrunk to the full
     # segment, x'(u) vanishes at one point and float32's root is off by ~1e-3 in u there.
     atol = 2e-4 if handles == "FREE_OVERLAPPING" else 2e-5
-    np.testing.assert_allclose(fcurves.evaluate_bulk(fcurve, t), evaluate_fcurve(fcurve, t), atol=atol, rtol=1e-5)
+    np.testing.assert_allclose(sources.evaluate_fcurve(fcurve, t), evaluate_fcurve(fcurve, t), atol=atol, rtol=1e-5)
 
 
 def test_modifiers_fall_back_to_blender(scene):
     obj = keyed_object("Noisy", {("location", 0): (np.array([1.0, 10.0]), np.array([0.0, 1.0]))})
     fcurve = compat.action_fcurves(obj)[0]
     fcurve.modifiers.new("NOISE")
-    assert not fcurves.can_evaluate_in_bulk(fcurve)
+    assert not sources.can_evaluate_in_bulk(fcurve)
     t = np.linspace(0, 12, 50)
-    np.testing.assert_array_equal(fcurves.evaluate_bulk(fcurve, t), evaluate_fcurve(fcurve, t))
+    np.testing.assert_array_equal(sources.evaluate_fcurve(fcurve, t), evaluate_fcurve(fcurve, t))
 
 
 def test_replace_range_keeps_keys_outside(scene):
@@ -52,7 +52,7 @@ def test_replace_range_keeps_keys_outside(scene):
     outside_before = [(tuple(k.co), tuple(k.handle_left), tuple(k.handle_right), k.handle_left_type)
                       for k in fcurve.keyframe_points if k.co[0] < 5 or k.co[0] > 20]
     new_frames = np.arange(5.0, 20.5, 0.5)
-    written = fcurves.replace_range(fcurve, new_frames, np.sin(new_frames), 5.0, 20.0)
+    written = write.replace_range(fcurve, new_frames, np.sin(new_frames), 5.0, 20.0)
     assert written == len(new_frames)
     co = np.array([tuple(k.co) for k in fcurve.keyframe_points])
     assert np.all(np.diff(co[:, 0]) > 0)

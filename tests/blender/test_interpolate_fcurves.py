@@ -191,9 +191,9 @@ def test_error_leaves_every_curve_as_it_was(scene):
     obj = keyed_object("Errors", {("location", 0): (FRAMES, VALUES), ("location", 1): (FRAMES, VALUES)})
     first, second = compat.action_fcurves(obj)
     before = [fcurve_state(fc) for fc in (first, second)]
-    with pytest.raises(ValueError, match="unknown method"):
+    with pytest.raises(ValueError, match="method must be one of CATMULL_ROM, .*got 'SPLINE'"):
         api.interpolate_fcurves([first, second], method="SPLINE")
-    with pytest.raises(ValueError, match="location\\[0\\].*unknown end condition"):
+    with pytest.raises(ValueError, match="end must be one of natural, clamped, not_a_knot, got 'periodic'"):
         api.interpolate_fcurves([first, second], method="NATURAL", end="periodic")
     for fc, b in zip((first, second), before):
         assert_same_state(b, fcurve_state(fc))

@@ -1,0 +1,117 @@
+"""Every write PathPace makes to Blender data: F-curve keys in bulk (foreach_set, never a
+per-key Python loop for values) and finished bake plans. Handle types go through compat (Blender
+3.4 ignores their bulk writes). Nothing here computes: the plans come from ``pathpace.core``.
+"""
+
+import bpy
+import numpy as np
+
+from . import compat
+from ..core import keyframes
+from .sources import read_keys
+
+
+def write_keys(fcurve, keys, changed):
+    """Write ``keys``' positions, handles and interpolation back (same key count); keys where
+    ``changed`` get FREE handles.
+
+    Order matters: handle types first (FREE), then positions, then ``update()``, which
+    recomputes only the handles that are not FREE.
+    """
+    points = fcurve.keyframe_points
+    compat.set_handle_types(fcurve, changed, "FREE")
+    points.foreach_set("co", keys.co.astype(np.float32).ravel())
+    points.foreach_set("handle_left", keys.handle_left.astype(np.float32).ravel())
+    points.foreach_set("handle_right", keys.handle_right.astype(np.float32).ravel())
+    points.foreach_set("interpolation", keys.interpolation.astype(np.int32))
+    fcurve.update()
+
+
+# Keys within this many frames of a range boundary count as on it (float32 frames near 10^4
+# are spaced ~1e-3 apart; baked steps are at least 1e-3).
+FRAME_MATCH = 1e-4
+
+
+def replace_range(fcurve, frames, values, frame_start, frame_end, *, keep_ends=False):
+    """Replace the keys on [frame_start, frame_end] by LINEAR keys (frames[i], values[i]).
+
+    Keys outside the range keep every property. With ``keep_ends`` the keys at the two ends stay
+    as they are (``frames`` then holds only the inner samples) and only the first one's
+    interpolation becomes LINEAR, so the segments beyond the range do not change at all.
+    Returns the number of keys written.
+    """
+    points = fcurve.keyframe_points
+    keys = read_keys(fcurve)
+    if keep_ends:
+        inside = (keys.frames > frame_start + FRAME_MATCH) & (keys.frames < frame_end - FRAME_MATCH)
+    else:
+        inside = (keys.frames >= frame_start - FRAME_MATCH) & (keys.frames <= frame_end + FRAME_MATCH)
+    # Removing from the end keeps the indices of the keys still to remove valid.
+    for index in np.flatnonzero(inside)[::-1]:
+        points.remove(points[int(index)], fast=True)
+    kept = len(points)
+    count = len(frames)
+    kept_co = np.empty(2 * kept, dtype=np.float32)
+    points.foreach_get("co", kept_co)
+    points.add(count)
+    co = np.empty((kept + count, 2), dtype=np.float32)
+    co[:kept] = kept_co.reshape(kept, 2)
+    co[kept:, 0] = frames
+    co[kept:, 1] = values
+    points.foreach_set("co", co.ravel())
+    if keep_ends:
+        # Automatic handles of the end keys follow their neighbours, which the bake replaced:
+        # freeze them where they are (FREE), so the segments beyond keep their exact shape.
+        ends = np.zeros(kept + count, dtype=bool)
+        ends[:kept] = (np.abs(co[:kept, 0] - frame_start) <= FRAME_MATCH) | (np.abs(co[:kept, 0] - frame_end) <= FRAME_MATCH)
+        compat.set_handle_types(fcurve, ends, "FREE")
+    for attribute in ("handle_left", "handle_right"):
+        handles = np.empty(2 * (kept + count), dtype=np.float32)
+        points.foreach_get(attribute, handles)
+        handles = handles.reshape(-1, 2)
+        handles[kept:] = co[kept:]
+        points.foreach_set(attribute, handles.ravel())
+    interpolation = np.empty(kept + count, dtype=np.int32)
+    points.foreach_get("interpolation", interpolation)
+    interpolation[kept:] = keyframes.INTERPOLATION_LINEAR
+    if keep_ends:
+        start_key = np.abs(co[:kept, 0] - frame_start) <= FRAME_MATCH
+        interpolation[:kept][start_key] = keyframes.INTERPOLATION_LINEAR
+    points.foreach_set("interpolation", interpolation)
+    fcurve.update()  # sorts the keys by frame and recomputes automatic handles
+    return count
+
+
+def write_interpolation(fcurve, plan):
+    """Write a :class:`~pathpace.core.keyframes.FCurvePlan`; returns the number of keys written."""
+    if plan.bakes:
+        written = 0
+        for sample, values in plan.bakes:
+            # The stretch's end keys stay: the segments beyond them keep their shape.
+            written += replace_range(fcurve, sample[1:-1], values[1:-1], sample[0], sample[-1], keep_ends=True)
+        return written
+    write_keys(fcurve, plan.keys, plan.changed)
+    return int(plan.changed.sum())
+
+
+def write_bake(obj, plan):
+    """Write a :class:`~pathpace.core.bake.BakePlan` into ``obj``'s action (or a new copy of it);
+    returns the plan's summary with the keys written and the action's name filled in."""
+    frames = plan.frames
+    original = compat.assigned_action(obj)
+    if plan.new_action:
+        if original is not None and original.users <= 1:
+            original.use_fake_user = True  # kept: without a user it would be lost on save
+        action = original.copy() if original is not None else bpy.data.actions.new(f"{obj.name}Action")
+        action.name = f"{obj.name}PathPace"
+        compat.assign_action(obj, action)
+    else:
+        action = compat.ensure_action(obj, f"{obj.name}Action")
+    written = 0
+    for data_path, values in plan.channels.items():
+        for index in range(values.shape[1]):
+            fcurve = compat.ensure_fcurve(obj, action, data_path, index)
+            written += replace_range(fcurve, frames, values[:, index], frames[0], frames[-1])
+    plan.summary.keys_written = written
+    plan.summary.action = action.name
+    return plan.summary
