@@ -96,6 +96,12 @@ def interpolate(fcurves, options):
 # ---- baking --------------------------------------------------------------------------------
 
 
+def _bake_options(arguments):
+    """The BakeOptions of a call's keyword arguments (its ``locals()``; a test keeps the
+    signatures and the dataclass in step)."""
+    return BakeOptions(**{name: arguments[name] for name in BakeOptions.names()})
+
+
 def bake_path(obj, *, source="KEYFRAMES", curve="", spline_index=0, interpolation="CATMULL_ROM", alpha=0.5,
               tension=0.0, continuity=0.0, bias=0.0, timing="CONSTANT", frame_start=None, frame_end=None,
               accel_end=None, decel_start=None, ease_shape="sine", timing_property="pathpace_timing",
@@ -136,14 +142,7 @@ def bake_path(obj, *, source="KEYFRAMES", curve="", spline_index=0, interpolatio
     Every check and computation happens before anything is written: a ValueError (bad option,
     missing keys, locked F-curve, ...) leaves every datablock as it was.
     """
-    options = BakeOptions(
-        source=source, curve=curve, spline_index=spline_index, interpolation=interpolation, alpha=alpha,
-        tension=tension, continuity=continuity, bias=bias, timing=timing, frame_start=frame_start,
-        frame_end=frame_end, accel_end=accel_end, decel_start=decel_start, ease_shape=ease_shape,
-        timing_property=timing_property, timing_mode=timing_mode, orientation=orientation,
-        forward_axis=forward_axis, up_axis=up_axis, bank=bank, max_bank=max_bank, bank_smoothing=bank_smoothing,
-        rotation_interpolation=rotation_interpolation, step=step, new_action=new_action)
-    return bake([obj], options, progress=progress)[0]
+    return bake([obj], _bake_options(locals()), progress=progress)[0]
 
 
 def bake_paths(objects, *, source="KEYFRAMES", curve="", spline_index=0, interpolation="CATMULL_ROM", alpha=0.5,
@@ -158,14 +157,7 @@ def bake_paths(objects, *, source="KEYFRAMES", curve="", spline_index=0, interpo
     With ``source="CURVE"`` an object and one of its ancestors cannot be baked together (the
     child's world-space path depends on the parent's new motion): bake the parent first.
     """
-    options = BakeOptions(
-        source=source, curve=curve, spline_index=spline_index, interpolation=interpolation, alpha=alpha,
-        tension=tension, continuity=continuity, bias=bias, timing=timing, frame_start=frame_start,
-        frame_end=frame_end, accel_end=accel_end, decel_start=decel_start, ease_shape=ease_shape,
-        timing_property=timing_property, timing_mode=timing_mode, orientation=orientation,
-        forward_axis=forward_axis, up_axis=up_axis, bank=bank, max_bank=max_bank, bank_smoothing=bank_smoothing,
-        rotation_interpolation=rotation_interpolation, step=step, new_action=new_action)
-    return bake(objects, options, progress=progress)
+    return bake(objects, _bake_options(locals()), progress=progress)
 
 
 def _check_no_ancestors(objects):

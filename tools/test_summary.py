@@ -1,4 +1,4 @@
-"""Totals of every test case behind ctest's five entries, read from ctest's log: GoogleTest's
+"""Totals of every test case behind ctest's entries, read from ctest's log: GoogleTest's
 "[  PASSED  ] N tests." lines and each pytest run's closing line (the Python suite and one per
 Blender). Prints which Blender each suite ran on and a closing line "total: N passed, N failed,
 N skipped" (a missing Blender counts as a failure only through ctest's own status)."""
