@@ -1,0 +1,328 @@
+// One mechanism for re-parametrizing a piecewise curve by an accumulated, non-negative speed:
+//
+//     I(t) = integral_{t_0}^{t} speed dt'          and its inverse  t = I^{-1}(value),
+//
+// instantiated by ArcLength (speed |dP/du|, I = arc length) and by the rotation splines
+// (speed |omega| h_k, I = accumulated rotation angle). The owner supplies the speed per
+// segment in the segment-local parameter u in [0, 1], speed(k, u) = |dX/du| (so integrating it
+// over u gives the quantity without a factor h_k); this class only knows knots, panels and numbers.
+//
+// Construction integrates every segment by adaptive 10-point Gauss-Legendre quadrature: a panel
+// [a, b] is accepted when the rule over it agrees with the rule over its two halves to the
+// budget below, and its two halves are kept (their error is smaller again by ~2^-20 for a smooth
+// speed, the rule's order). The accepted panels, in order, form a cumulative table; I(t) is the
+// table entry of t's panel plus the same rule over the panel's start to t, so I is continuous and
+// non-decreasing, and the inverse is safeguarded Newton inside one panel (F' = speed), falling
+// back to bisection where a step leaves the bracket or meets zero speed.
+//
+// Where the speed is not smooth inside a segment (|dP/du| has a kink where dP/du passes through
+// zero), adaptivity can be fooled: the owner passes such points as breaks, and every piece
+// between breaks is integrated on its own, so no panel holds the kink in its interior.
+//
+// The speed is passed to every call instead of being stored, so an owner holding the curve can
+// be copied or moved without a functor pointing into the old object.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace pathpace {
+
+// Gauss-Legendre rule used on every panel: 10 nodes, exact for polynomials of degree 19.
+// Nodes and weights on [-1, 1] (Abramowitz & Stegun 25.4.30), the positive half of a symmetric rule.
+struct GaussLegendre10 {
+  static constexpr int kHalf = 5;
+  static constexpr double nodes[kHalf] = {0.1488743389816312108848260, 0.4333953941292471907992659,
+                                          0.6794095682990244062343274, 0.8650633666889845107320967,
+                                          0.9739065285171717200779640};
+  static constexpr double weights[kHalf] = {0.2955242247147528701738930, 0.2692667193099963550912269,
+                                            0.2190863625159820439955349, 0.1494513491505805931457763,
+                                            0.0666713443086881375935688};
+};
+
+// Each bisection halves a panel; 2^-48 of a segment is below any useful parameter resolution,
+// so deeper subdivision (only ever reached at a cusp) is cut off there.
+inline constexpr int kMaxSubdivisionDepth = 48;
+
+// What the owner asks of the table. Panel [a, b] of segment k (segment-local u) is accepted when
+//     |G[a,b] - (G[a,c] + G[c,b])| <= relative/2 * (local + estimate * (b - a) / S) + absolute * (b - a)
+// (G: the rule, local = G[a,c] + G[c,b], estimate: a first estimate of the total, S: segments):
+// the relative part sums to about relative * total over the curve (proportional to parameter
+// width where the curve hardly moves, e.g. near a cusp); the absolute part to `absolute` per
+// segment (in the integral's units, e.g. radians).
+struct SpeedIntegralOptions {
+  double relative = 0.0;
+  double absolute = 0.0;
+  int min_depth = 0;  // halvings before a panel may be accepted (0: a whole piece is tested)
+  int max_depth = kMaxSubdivisionDepth;
+  // The inverse stops once |I(t) - value| <= inverse_relative * total + inverse_absolute.
+  double inverse_relative = 0.0;
+  double inverse_absolute = 0.0;
+};
+
+// Where the previous bulk query ended (panel and segment-local parameter): sorted queries
+// start from it, so a forward march costs O(1) search per sample, not a binary search.
+struct SpeedIntegralHint {
+  std::size_t interval = 0;
+  double u = -1.0;  // segment-local parameter of the previous inverse; < 0 when there is none
+};
+
+// Where a value of the integral falls: segment k, its local parameter u in [0, 1] and t.
+struct SpeedIntegralLocation {
+  std::size_t segment = 0;
+  double u = 0.0;
+  double parameter = 0.0;
+};
+
+// No breaks: every segment is one piece.
+struct NoSpeedBreaks {
+  void operator()(std::size_t /*segment*/, std::vector<double>& /*interior_u*/) const {}
+};
+
+// Smallest index i in [first, last] with pred(i) true, for a predicate that is false then true
+// over the range and true at `last`; the search starts at `guess` and gallops outwards, so a
+// guess next to the answer costs O(1) and a guess far away O(log distance).
+template <typename Predicate>
+std::size_t gallop_search(std::size_t first, std::size_t last, std::size_t guess, Predicate pred) {
+  if (guess < first) guess = first;
+  if (guess > last) guess = last;
+  std::size_t lo, hi;  // the answer lies in [lo, hi] and pred(hi) is true
+  if (pred(guess)) {
+    hi = guess;
+    lo = first;
+    for (std::size_t step = 1; hi - first > step; step *= 2) {
+      const std::size_t probe = hi - step;
+      if (!pred(probe)) {
+        lo = probe + 1;
+        break;
+      }
+      hi = probe;
+    }
+  } else {
+    lo = guess + 1;
+    hi = last;
+    for (std::size_t step = 1;; step *= 2) {
+      const std::size_t probe = lo + step - 1;
+      if (probe >= last) break;
+      if (pred(probe)) {
+        hi = probe;
+        break;
+      }
+      lo = probe + 1;
+    }
+  }
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (pred(mid))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
+}
+
+// Speed: callable double(std::size_t segment, double u), finite and >= 0 for u in [0, 1].
+// Breaks: callable void(std::size_t segment, std::vector<double>& interior_u) appending the
+// segment-local parameters in (0, 1) where the speed is not smooth, in increasing order.
+class SpeedIntegral {
+ public:
+  SpeedIntegral() = default;
+
+  // knots: t_0 < ... < t_S (S >= 1 segments). A total that comes out non-finite is kept as it
+  // is (its panels are not refined); the owner decides whether that, or a zero total, is an error.
+  template <class Speed, class Breaks>
+  SpeedIntegral(std::vector<double> knots, const Speed& speed, const SpeedIntegralOptions& options,
+                const Breaks& breaks);
+  template <class Speed>
+  SpeedIntegral(std::vector<double> knots, const Speed& speed, const SpeedIntegralOptions& options)
+      : SpeedIntegral(std::move(knots), speed, options, NoSpeedBreaks{}) {}
+
+  const std::vector<double>& knots() const { return knots_; }
+  const SpeedIntegralOptions& options() const { return options_; }
+  double total() const { return cumulative_.back(); }
+  // Number of accepted panels (at least two per piece): a diagnostic of the work done.
+  std::size_t interval_count() const { return interval_segment_.size(); }
+
+  // I(t), t clamped to [t_0, t_S]; t must not be NaN (the owner checks, naming its quantity).
+  template <class Speed>
+  double integral(double t, const Speed& speed, SpeedIntegralHint& hint) const;
+
+  // The first parameter with I(t) = value (value clamped to [0, total]): where the speed is zero
+  // over a stretch, its start. value must not be NaN.
+  template <class Speed>
+  SpeedIntegralLocation locate(double value, const Speed& speed, SpeedIntegralHint& hint) const;
+
+  // Gauss-Legendre 10 of speed(k, .) over [a, x] (segment-local u).
+  template <class Speed>
+  static double rule(const Speed& speed, std::size_t k, double a, double x);
+
+ private:
+  template <class Speed>
+  void subdivide(const Speed& speed, std::size_t k, double a, double b, double whole, int depth, double estimate);
+  template <class Speed>
+  void append_interval(const Speed& speed, std::size_t k, double a, double b);
+  // C_j + G over [u_a(j), u]: the integral at segment-local u inside panel j. The cumulative table
+  // is built with this same expression, so it is continuous across panels.
+  template <class Speed>
+  double integral_in_interval(const Speed& speed, std::size_t j, double u) const {
+    return cumulative_[j] + rule(speed, interval_segment_[j], interval_u_[j], u);
+  }
+  double parameter_from_u(std::size_t k, double u) const {
+    if (u >= 1.0) return knots_[k + 1];
+    return knots_[k] + u * (knots_[k + 1] - knots_[k]);
+  }
+
+  std::vector<double> knots_{0.0, 1.0};
+  SpeedIntegralOptions options_;
+  // Panel j lies in segment interval_segment_[j] over local u in [interval_u_[j], interval_end_u_[j]],
+  // which is t in [interval_t_[j], interval_t_[j+1]]; cumulative_[j] is the integral at its start.
+  std::vector<std::size_t> interval_segment_;
+  std::vector<double> interval_u_;
+  std::vector<double> interval_end_u_;
+  std::vector<double> interval_t_{0.0};   // size J + 1
+  std::vector<double> cumulative_{0.0};   // size J + 1, cumulative_.back() = total
+};
+
+// ---- implementation ---------------------------------------------------------------------------
+
+template <class Speed>
+double SpeedIntegral::rule(const Speed& speed, std::size_t k, double a, double x) {
+  // integral_a^x f(u) du ~ (x - a)/2 * sum_i w_i f(mid + half * xi_i), nodes symmetric about mid.
+  const double half = 0.5 * (x - a), mid = 0.5 * (x + a);
+  double sum = 0.0;
+  for (int i = 0; i < GaussLegendre10::kHalf; ++i) {
+    const double offset = half * GaussLegendre10::nodes[i];
+    sum += GaussLegendre10::weights[i] * (speed(k, mid - offset) + speed(k, mid + offset));
+  }
+  return half * sum;
+}
+
+template <class Speed, class Breaks>
+SpeedIntegral::SpeedIntegral(std::vector<double> knots, const Speed& speed, const SpeedIntegralOptions& options,
+                             const Breaks& breaks)
+    : knots_(std::move(knots)), options_(options) {
+  const std::size_t segments = knots_.size() - 1;
+  // Pieces: [0, breaks..., 1] per segment.
+  std::vector<std::vector<double>> pieces(segments);
+  for (std::size_t k = 0; k < segments; ++k) {
+    std::vector<double>& edges = pieces[k];
+    edges.push_back(0.0);
+    breaks(k, edges);
+    edges.push_back(1.0);
+  }
+  // A first estimate of the total sets the width-proportional part of the relative budget.
+  std::vector<std::vector<double>> whole(segments);
+  double estimate = 0.0;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const std::vector<double>& edges = pieces[k];
+    for (std::size_t p = 0; p + 1 < edges.size(); ++p) {
+      const double a = edges[p], b = edges[p + 1], c = 0.5 * (a + b);
+      whole[k].push_back(rule(speed, k, a, b));
+      if (options_.relative > 0.0) estimate += rule(speed, k, a, c) + rule(speed, k, c, b);
+    }
+  }
+  interval_t_.assign(1, knots_.front());
+  cumulative_.assign(1, 0.0);
+  for (std::size_t k = 0; k < segments; ++k) {
+    const std::vector<double>& edges = pieces[k];
+    for (std::size_t p = 0; p + 1 < edges.size(); ++p) subdivide(speed, k, edges[p], edges[p + 1], whole[k][p], 0, estimate);
+  }
+  interval_t_.back() = knots_.back();  // exact end, not t_k + 1 * h_k rounded
+}
+
+template <class Speed>
+void SpeedIntegral::subdivide(const Speed& speed, std::size_t k, double a, double b, double whole, int depth,
+                              double estimate) {
+  const double c = 0.5 * (a + b);
+  const double left = rule(speed, k, a, c), right = rule(speed, k, c, b);
+  const double local = left + right;
+  const double budget =
+      0.5 * options_.relative * (local + estimate * (b - a) / static_cast<double>(knots_.size() - 1)) +
+      options_.absolute * (b - a);
+  const bool settled = std::abs(whole - local) <= budget || depth >= options_.max_depth || !std::isfinite(local);
+  if (depth >= options_.min_depth && settled) {
+    append_interval(speed, k, a, c);
+    append_interval(speed, k, c, b);
+    return;
+  }
+  subdivide(speed, k, a, c, left, depth + 1, estimate);
+  subdivide(speed, k, c, b, right, depth + 1, estimate);
+}
+
+template <class Speed>
+void SpeedIntegral::append_interval(const Speed& speed, std::size_t k, double a, double b) {
+  // The cumulative entry is computed by integral_in_interval itself, so integral() inside the
+  // panel (the same rule over [a, u]) reaches exactly the next entry at u = b.
+  const std::size_t j = interval_segment_.size();
+  interval_segment_.push_back(k);
+  interval_u_.push_back(a);
+  interval_end_u_.push_back(b);
+  cumulative_.push_back(0.0);
+  interval_t_.push_back(parameter_from_u(k, b));
+  cumulative_[j + 1] = integral_in_interval(speed, j, b);
+}
+
+template <class Speed>
+double SpeedIntegral::integral(double t, const Speed& speed, SpeedIntegralHint& hint) const {
+  if (t <= knots_.front()) return 0.0;
+  if (t >= knots_.back()) return total();
+  // Panel j with t_j <= t < t_{j+1}: the first boundary above t, minus one.
+  const std::size_t last = interval_segment_.size();
+  const std::size_t i =
+      gallop_search(1, last, hint.interval + 1, [&](std::size_t n) { return n == last || t < interval_t_[n]; });
+  const std::size_t j = i - 1;
+  hint.interval = j;
+  const std::size_t k = interval_segment_[j];
+  const double u = std::clamp((t - knots_[k]) / (knots_[k + 1] - knots_[k]), interval_u_[j], interval_end_u_[j]);
+  return integral_in_interval(speed, j, u);
+}
+
+template <class Speed>
+SpeedIntegralLocation SpeedIntegral::locate(double value, const Speed& speed, SpeedIntegralHint& hint) const {
+  if (value <= 0.0) return {0, 0.0, knots_.front()};
+  if (value >= total()) return {knots_.size() - 2, 1.0, knots_.back()};
+  // Panel j with C_j < value <= C_{j+1}: the first cumulative entry >= value, minus one. Panels
+  // of zero integral (C_j = C_{j+1}) are never chosen, so a stretch at rest yields its start.
+  const std::size_t last = interval_segment_.size();
+  const std::size_t i =
+      gallop_search(1, last, hint.interval + 1, [&](std::size_t n) { return n == last || value <= cumulative_[n]; });
+  const std::size_t j = i - 1;
+  const std::size_t k = interval_segment_[j];
+  double lo = interval_u_[j], hi = interval_end_u_[j];
+
+  // Start where the previous query ended when it lies in this panel (sorted queries move a
+  // little each time), else interpolate linearly between the panel's ends.
+  double u;
+  if (hint.interval == j && hint.u >= lo && hint.u <= hi) {
+    u = hint.u;
+  } else {
+    const double fraction = (value - cumulative_[j]) / (cumulative_[j + 1] - cumulative_[j]);
+    u = lo + fraction * (hi - lo);
+  }
+
+  // Safeguarded Newton on F(u) = I(u) - value, F' = speed (the bracket [lo, hi] keeps
+  // F(lo) < 0 <= F(hi)); a step that leaves the bracket or meets zero speed bisects instead.
+  const double tolerance = options_.inverse_relative * total() + options_.inverse_absolute;
+  const double resolution = 4.0 * std::numeric_limits<double>::epsilon();
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const double residual = integral_in_interval(speed, j, u) - value;
+    if (std::abs(residual) <= tolerance) break;
+    if (residual < 0.0)
+      lo = u;
+    else
+      hi = u;
+    const double rate = speed(k, u);
+    double next = rate > 0.0 ? u - residual / rate : lo - 1.0;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (hi - lo <= resolution || next == u) break;
+    u = next;
+  }
+  hint.interval = j;
+  hint.u = u;
+  return {k, u, parameter_from_u(k, u)};
+}
+
+}  // namespace pathpace
