@@ -33,6 +33,52 @@ std::size_t require_uniform_count(std::size_t count) {
   return count;
 }
 
+// Where the speed of a cubic segment has a local minimum in (0, 1), appended in order. There
+// |dP/du| may have a kink (dP/du passes through zero: a 1-D channel turning back, a path doubling
+// back along a line), and a Gauss-Legendre panel holding the turn near its end has no node beyond
+// it, so a rule and its halves agree on the wrong value; pieces split at these points are smooth.
+// With P' = c1 + 2 c2 u + 3 c3 u^2 and P'' = 2 c2 + 6 c3 u,
+//     g(u) = P'.P'' = (d/du |P'|^2) / 2 = a0 + a1 u + a2 u^2 + a3 u^3,
+//     a0 = 2 c1.c2,  a1 = 6 c1.c3 + 4 c2.c2,  a2 = 18 c2.c3,  a3 = 18 c3.c3,
+// and the speed has a minimum where g changes sign from - to +. g is monotone between the roots
+// of g' = a1 + 2 a2 u + 3 a3 u^2, so each such sign change is bracketed and bisected.
+void speed_minima(const CubicSegment& s, std::vector<double>& out) {
+  const double a0 = 2.0 * glm::dot(s.c1, s.c2);
+  const double a1 = 6.0 * glm::dot(s.c1, s.c3) + 4.0 * glm::dot(s.c2, s.c2);
+  const double a2 = 18.0 * glm::dot(s.c2, s.c3);
+  const double a3 = 18.0 * glm::dot(s.c3, s.c3);
+  auto g = [&](double u) { return a0 + u * (a1 + u * (a2 + u * a3)); };
+  // Edges of the monotone pieces of g: 0, the roots of g' in (0, 1), 1. a3 = 0 means c3 = 0,
+  // hence a2 = 0 too and g' = a1 is constant.
+  double edges[4] = {0.0, 0.0, 0.0, 0.0};
+  int count = 1;
+  if (a3 > 0.0) {
+    const double a = 3.0 * a3, b = 2.0 * a2, c = a1;
+    const double discriminant = b * b - 4.0 * a * c;
+    if (discriminant > 0.0) {
+      // Numerically stable pair: q = -(b + sign(b) sqrt(D)) / 2, roots q / a and c / q.
+      const double q = -0.5 * (b + std::copysign(std::sqrt(discriminant), b));
+      double r1 = q / a, r2 = q != 0.0 ? c / q : -r1;
+      if (r1 > r2) std::swap(r1, r2);
+      for (double r : {r1, r2})
+        if (r > 0.0 && r < 1.0) edges[count++] = r;
+    }
+  }
+  edges[count++] = 1.0;
+  for (int i = 0; i + 1 < count; ++i) {
+    double lo = edges[i], hi = edges[i + 1];
+    if (!(g(lo) < 0.0 && g(hi) > 0.0)) continue;
+    // Bisection to the last bit: g(lo) < 0 < g(hi) throughout.
+    for (int iteration = 0; iteration < 200; ++iteration) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      (g(mid) < 0.0 ? lo : hi) = mid;
+    }
+    const double root = 0.5 * (lo + hi);
+    if (root > 0.0 && root < 1.0) out.push_back(root);
+  }
+}
+
 }  // namespace
 
 // ---- ArcLength ------------------------------------------------------------------------------
@@ -44,7 +90,9 @@ ArcLength::ArcLength(PiecewiseCubic curve, double tolerance) : curve_(std::move(
   SpeedIntegralOptions options;
   options.relative = tolerance_;
   options.inverse_relative = kParameterDistanceTolerance;
-  integral_ = SpeedIntegral(curve_.knots(), speed(), options);
+  integral_ = SpeedIntegral(curve_.knots(), speed(), options, [this](std::size_t k, std::vector<double>& breaks) {
+    speed_minima(curve_.segment(k), breaks);
+  });
   require_positive_length(length(), "ArcLength");
 }
 

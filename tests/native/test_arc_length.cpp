@@ -222,6 +222,105 @@ TEST(ArcLength, UniformSamplesAreEquallySpacedAlongTheCurve) {
   }
 }
 
+// ---- turning points: curves whose speed passes through zero --------------------------------------
+
+// Exact arc length from t_begin to t of a curve that moves along the line through the origin
+// with unit direction d (a 1-D channel: d = x axis): the total variation of x = P.d, summed
+// between consecutive extrema, which are the roots of x'(u) = x1 + 2 x2 u + 3 x3 u^2 in closed form.
+double collinear_distance(const PiecewiseCubic& c, const Point& d, double t) {
+  const auto& knots = c.knots();
+  double total = 0.0;
+  for (std::size_t k = 0; k < c.segment_count() && t > knots[k]; ++k) {
+    const CubicSegment& s = c.segment(k);
+    const double x0 = glm::dot(s.c0, d), x1 = glm::dot(s.c1, d), x2 = glm::dot(s.c2, d), x3 = glm::dot(s.c3, d);
+    auto x = [&](double u) { return x0 + u * (x1 + u * (x2 + u * x3)); };
+    const double end = t >= knots[k + 1] ? 1.0 : (t - knots[k]) / (knots[k + 1] - knots[k]);
+    std::vector<double> u{0.0};
+    const double a = 3.0 * x3, b = 2.0 * x2, cc = x1;
+    if (a != 0.0) {
+      const double disc = b * b - 4.0 * a * cc;
+      if (disc > 0.0) {
+        const double r1 = (-b - std::sqrt(disc)) / (2.0 * a), r2 = (-b + std::sqrt(disc)) / (2.0 * a);
+        for (double r : {std::min(r1, r2), std::max(r1, r2)})
+          if (r > 0.0 && r < end) u.push_back(r);
+      }
+    } else if (b != 0.0 && -cc / b > 0.0 && -cc / b < end) {
+      u.push_back(-cc / b);
+    }
+    u.push_back(end);
+    for (std::size_t i = 0; i + 1 < u.size(); ++i) total += std::abs(x(u[i + 1]) - x(u[i]));
+  }
+  return total;
+}
+
+// Curves that turn back along a line: 1-D channels and 3-D paths doubling back, from random
+// values (most segments of a random channel hold a turn, many of them near an end).
+std::vector<std::pair<PiecewiseCubic, Point>> collinear_curves(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::pair<PiecewiseCubic, Point>> curves;
+  const Point x_axis(1.0, 0.0, 0.0, 0.0);
+  for (int i = 0; i < 4; ++i) {
+    curves.push_back({natural_cubic(random_points(rng, 9, 1), 1, std::nullopt), x_axis});
+    curves.push_back({natural_cubic(random_points(rng, 7, 1), 1, uneven_times(rng, 7)), x_axis});
+    curves.push_back({catmull_rom(random_points(rng, 8, 1), 1, std::nullopt, CatmullRomOptions{0.0, 0.0, false}), x_axis});
+    // Along the unit direction d through the origin: P_i = f_i d.
+    const Point d = glm::normalize(Point(unit(rng), unit(rng), unit(rng), 0.0));
+    std::vector<Point> points;
+    for (const Point& f : random_points(rng, 8, 1)) points.push_back(f.x * d);
+    curves.push_back({natural_cubic(points, 3, uneven_times(rng, 8)), d});
+    curves.push_back({catmull_rom(points, 3, std::nullopt, CatmullRomOptions{0.0, 0.0, false}), d});
+  }
+  return curves;
+}
+
+TEST(ArcLength, IssueExampleChannelHasItsTotalVariation) {
+  // NaturalCubic([-0.149, 0.243, 1.532, -0.269]): turning at u ~ 0.96 of the middle segment used
+  // to give 3.4961569; the exact length is the total variation 3.4963679...
+  const std::vector<Point> values = {Point(-0.149, 0, 0, 0), Point(0.243, 0, 0, 0), Point(1.532, 0, 0, 0),
+                                     Point(-0.269, 0, 0, 0)};
+  const PiecewiseCubic curve = natural_cubic(values, 1, std::nullopt);
+  const double exact = collinear_distance(curve, Point(1, 0, 0, 0), curve.t_end());
+  EXPECT_NEAR(exact, 3.4963679, 1e-7);
+  const ArcLength arc(curve, kMinimumArcLengthTolerance);
+  EXPECT_NEAR(arc.length(), exact, kMinimumArcLengthTolerance * exact);
+}
+
+TEST(ArcLength, TurningCurvesMeetTheToleranceForEveryTolerance) {
+  // The documented bound |distance(t) - exact| <= tolerance * length, for the whole length and
+  // at random parameters, over every tolerance the constructor accepts (decades of it).
+  std::mt19937 rng(29);
+  for (const auto& [curve, direction] : collinear_curves(31)) {
+    const double length = collinear_distance(curve, direction, curve.t_end());
+    std::uniform_real_distribution<double> t(curve.t_begin(), curve.t_end());
+    for (double tolerance = kMaximumArcLengthTolerance; tolerance >= kMinimumArcLengthTolerance * 0.99;
+         tolerance /= 10.0) {
+      const ArcLength arc(curve, tolerance);
+      EXPECT_NEAR(arc.length(), length, tolerance * length) << "tolerance " << tolerance;
+      for (int i = 0; i < 6; ++i) {
+        const double ti = t(rng);
+        EXPECT_NEAR(arc.distance(ti), collinear_distance(curve, direction, ti), tolerance * length)
+            << "tolerance " << tolerance << ", t = " << ti;
+      }
+    }
+  }
+}
+
+TEST(ArcLength, TurnAtASegmentsVeryEndIsIntegrated) {
+  // One segment whose channel turns at u = w = 0.999: x'(u) = (u - w)(u + 1), so
+  // x(u) = u^3/3 + (1 - w) u^2/2 - w u and the length is (x(0) - x(w)) + (x(1) - x(w)).
+  const double w = 0.999;
+  CubicSegment s;
+  s.c1 = Point(-w, 0, 0, 0);
+  s.c2 = Point((1.0 - w) / 2.0, 0, 0, 0);
+  s.c3 = Point(1.0 / 3.0, 0, 0, 0);
+  const PiecewiseCubic curve({0.0, 1.0}, {s}, 1);
+  auto x = [&](double u) { return u * u * u / 3.0 + (1.0 - w) * u * u / 2.0 - w * u; };
+  const double exact = (x(0.0) - x(w)) + (x(1.0) - x(w));
+  const ArcLength arc(curve, 1e-12);
+  EXPECT_NEAR(arc.length(), exact, 1e-12 * exact);
+}
+
 // ---- degenerate curves ------------------------------------------------------------------------
 
 TEST(ArcLength, ZeroLengthSegmentsAreSkipped) {

@@ -25,7 +25,9 @@
 namespace pathpace {
 
 // Default relative tolerance of ArcLength: |distance(t) - exact| <= tolerance * length for
-// every t (estimated per sub-interval by comparing one Gauss-Legendre rule with its two halves).
+// every t (estimated per sub-interval by comparing one Gauss-Legendre rule with its two halves;
+// each segment is first split where its speed has a local minimum, so a turn back near a
+// segment's end, where |dP/du| has a kink, cannot fool that estimate).
 inline constexpr double kDefaultArcLengthTolerance = 1e-10;
 
 // Smallest accepted tolerance: below ~1e-14 the rounding of summing the sub-interval lengths in
