@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "pathpace/errors.hpp"
+#include "pathpace/monotone.hpp"
 #include "pathpace/names.hpp"
 
 namespace pathpace {
@@ -27,8 +28,6 @@ void require_keys(const std::vector<double>& frames, const std::vector<double>& 
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i])) fail(values_name, "[", i, "] must be finite, got ", values[i]);
 }
-
-double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 // Speed ramp r(sigma), its derivative r'(sigma) and its integral R(sigma) = int_0^sigma r, for the
 // ease shapes; rho = R(1) is the distance a ramp covers at unit cruise speed.
@@ -85,49 +84,13 @@ const char* ease_shape_name(EaseShape shape) {
   return name_of(shape, kEaseShapes);
 }
 
-std::vector<double> Timing::steffen_slopes(const std::vector<double>& x, const std::vector<double>& y) {
-  // Steffen (1990), eqs. 11 and 26-27: h_i = x_{i+1} - x_i, d_i = (y_{i+1} - y_i) / h_i,
-  //   interior: p_i = (d_{i-1} h_i + d_i h_{i-1}) / (h_{i-1} + h_i),
-  //             m_i = (sign d_{i-1} + sign d_i) min(|d_{i-1}|, |d_i|, |p_i| / 2);
-  //   ends:     p_0 = d_0 (1 + h_0 / (h_0 + h_1)) - d_1 h_0 / (h_0 + h_1),
-  //             m_0 = 0 if p_0 d_0 <= 0, 2 d_0 if |p_0| > 2 |d_0|, else p_0 (mirrored at the end).
-  const std::size_t n = x.size();
-  std::vector<double> m(n, 0.0);
-  if (n < 2) return m;
-  std::vector<double> h(n - 1), d(n - 1);
-  for (std::size_t i = 0; i + 1 < n; ++i) {
-    h[i] = x[i + 1] - x[i];
-    d[i] = (y[i + 1] - y[i]) / h[i];
-  }
-  if (n == 2) {
-    m[0] = m[1] = d[0];
-    return m;
-  }
-  for (std::size_t i = 1; i + 1 < n; ++i) {
-    const double p = (d[i - 1] * h[i] + d[i] * h[i - 1]) / (h[i - 1] + h[i]);
-    m[i] = (sign(d[i - 1]) + sign(d[i])) * std::min({std::abs(d[i - 1]), std::abs(d[i]), 0.5 * std::abs(p)});
-  }
-  auto end_tangent = [](double d_near, double d_far, double h_near, double h_far) {
-    const double p = d_near * (1.0 + h_near / (h_near + h_far)) - d_far * h_near / (h_near + h_far);
-    if (p * d_near <= 0.0) return 0.0;
-    if (std::abs(p) > 2.0 * std::abs(d_near)) return 2.0 * d_near;
-    return p;
-  };
-  m[0] = end_tangent(d[0], d[1], h[0], h[1]);
-  m[n - 1] = end_tangent(d[n - 2], d[n - 3], h[n - 2], h[n - 3]);
-  return m;
-}
-
 namespace {
 
+// The 1-D monotone cubic through (frame, value) keys: the spline family's Steffen builder.
 PiecewiseCubic monotone_curve(const std::vector<double>& frames, const std::vector<double>& values) {
-  const std::vector<double> slopes = Timing::steffen_slopes(frames, values);
-  std::vector<Point> points(frames.size(), Point(0.0)), tangents(frames.size(), Point(0.0));
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    points[i].x = values[i];
-    tangents[i].x = slopes[i];
-  }
-  return PiecewiseCubic::from_hermite(frames, points, tangents, 1);
+  std::vector<Point> points(values.size(), Point(0.0));
+  for (std::size_t i = 0; i < values.size(); ++i) points[i].x = values[i];
+  return monotone_cubic(points, 1, frames, MonotoneMethod::Steffen);
 }
 
 }  // namespace

@@ -230,14 +230,14 @@ TEST(Timing, KeysAreInterpolatedMonotonically) {
   for (double f = 0.0; f <= 40.0; f += 0.5) EXPECT_NEAR(line.rate(f), 1.0 / 40.0, 1e-15);
 }
 
-TEST(Timing, SteffenSlopesFollowThePaper) {
-  // x = 0, 1, 3; y = 0, 2, 3: d = 2, 0.5; interior p = (2*2 + 0.5*1)/3 = 1.5,
-  // m_1 = 2 min(2, 0.5, 0.75) = 1; m_0: p_0 = 2(1 + 1/3) - 0.5/3 = 2.5 (<= 2 d_0 = 4) -> 2.5;
-  // m_2: p_2 = 0.5(1 + 2/3) - 2 * 2/3 = -0.5 (opposite sign to d) -> 0.
-  const std::vector<double> m = Timing::steffen_slopes({0.0, 1.0, 3.0}, {0.0, 2.0, 3.0});
-  EXPECT_NEAR(m[0], 2.5, 1e-15);
-  EXPECT_NEAR(m[1], 1.0, 1e-15);
-  EXPECT_EQ(m[2], 0.0);
+TEST(Timing, KeyedRatesAreSteffensSlopes) {
+  // frames 0, 1, 3; fractions 0, 2/3, 1: d = 2/3, 1/6; interior p = (2/3 * 2 + 1/6 * 1)/3 = 1/2,
+  // m_1 = 2 min(2/3, 1/6, 1/4) = 1/3; m_0: p_0 = 2/3 (1 + 1/3) - 1/6 / 3 = 5/6 (<= 2 d_0) -> 5/6;
+  // m_2: p_2 = 1/6 (1 + 2/3) - 2/3 * 2/3 = -1/6 (opposite sign to d) -> 0.
+  const Timing keyed = Timing::from_keys({0.0, 1.0, 3.0}, {0.0, 2.0 / 3.0, 1.0});
+  EXPECT_NEAR(keyed.rate(0.0), 5.0 / 6.0, 1e-15);
+  EXPECT_NEAR(keyed.rate(1.0), 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(keyed.rate(3.0), 0.0, 1e-15);
 }
 
 TEST(Timing, SpeedKeysAreIntegratedAndScaled) {

@@ -86,11 +86,6 @@ class Timing {
   const std::vector<double>& key_frames() const { return key_frames_; }
   const std::vector<double>& key_values() const { return key_values_; }
 
-  // Steffen's monotone slopes (dy/dx) at keys (x strictly increasing, y any): between two keys
-  // the Hermite cubic is monotone and stays within their values; extrema fall on keys only.
-  // A member so it cannot collide with the spline builders' own monotone code.
-  static std::vector<double> steffen_slopes(const std::vector<double>& x, const std::vector<double>& y);
-
  private:
   Timing(Kind kind, double start, double end) : kind_(kind), start_(start), end_(end) {}
   double evaluate_ease(double tau, int derivative) const;
