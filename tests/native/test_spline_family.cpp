@@ -9,12 +9,15 @@
 #include <functional>
 #include <random>
 
+#include <glm/geometric.hpp>
+
 #include "pathpace/bezier.hpp"
 #include "pathpace/bspline.hpp"
 #include "pathpace/catmull_rom.hpp"
 #include "pathpace/hermite.hpp"
 #include "pathpace/kochanek_bartels.hpp"
 #include "pathpace/monotone.hpp"
+#include "pathpace/rotation.hpp"
 #include "test_support.hpp"
 
 namespace pathpace {
@@ -145,10 +148,11 @@ TEST(KochanekBartels, TensionAloneIsTheCardinalSpline) {
   }
 }
 
-TEST(KochanekBartels, UniformKnotsGiveThePapersSourceAndDestinationTangents) {
-  // Kochanek & Bartels 1984, eqs. 8-9, coded here independently of the library:
-  //   TS_i = (1-t)(1-c)(1+b)/2 (p_i - p_{i-1}) + (1-t)(1+c)(1-b)/2 (p_{i+1} - p_i)
-  //   TD_i = (1-t)(1+c)(1+b)/2 (p_i - p_{i-1}) + (1-t)(1-c)(1-b)/2 (p_{i+1} - p_i)
+TEST(KochanekBartels, UniformKnotsGiveThePapersArrivingAndLeavingTangents) {
+  // Kochanek & Bartels 1984, eqs. 8-9 (as splines-py and TCB tools use them), coded here
+  // independently of the library:
+  //   arriving at p_i: (1-t)(1-c)(1+b)/2 (p_i - p_{i-1}) + (1-t)(1+c)(1-b)/2 (p_{i+1} - p_i)
+  //   leaving p_i:     (1-t)(1+c)(1+b)/2 (p_i - p_{i-1}) + (1-t)(1-c)(1-b)/2 (p_{i+1} - p_i)
   std::mt19937 rng(17);
   const auto p = random_points(rng, 6, 3);
   KochanekBartelsOptions o;
@@ -159,11 +163,12 @@ TEST(KochanekBartels, UniformKnotsGiveThePapersSourceAndDestinationTangents) {
   const PiecewiseCubic curve = kochanek_bartels(p, 3, std::nullopt, o);
   for (std::size_t i = 1; i + 1 < p.size(); ++i) {
     const double t = o.tension[i], c = o.continuity[i], b = o.bias[i];
-    const Point source = (1 - t) * (1 - c) * (1 + b) / 2 * (p[i] - p[i - 1]) + (1 - t) * (1 + c) * (1 - b) / 2 * (p[i + 1] - p[i]);
-    const Point destination =
+    const Point arriving =
+        (1 - t) * (1 - c) * (1 + b) / 2 * (p[i] - p[i - 1]) + (1 - t) * (1 + c) * (1 - b) / 2 * (p[i + 1] - p[i]);
+    const Point leaving =
         (1 - t) * (1 + c) * (1 + b) / 2 * (p[i] - p[i - 1]) + (1 - t) * (1 - c) * (1 - b) / 2 * (p[i + 1] - p[i]);
-    EXPECT_LT(max_abs(curve.evaluate_segment(i, 0.0, 1) - source), kExact) << "key " << i;
-    EXPECT_LT(max_abs(curve.evaluate_segment(i - 1, 1.0, 1) - destination), kExact) << "key " << i;
+    EXPECT_LT(max_abs(curve.evaluate_segment(i - 1, 1.0, 1) - arriving), kExact) << "key " << i;
+    EXPECT_LT(max_abs(curve.evaluate_segment(i, 0.0, 1) - leaving), kExact) << "key " << i;
   }
 }
 
@@ -180,16 +185,90 @@ TEST(KochanekBartels, UnevenKnotsWeightTheOneSidedSlopesLikeBarryGoldman) {
   EXPECT_LT(max_abs(curve.evaluate_segment(0, 1.0, 1) - expected), kExact);
 }
 
-TEST(KochanekBartels, ContinuityBreaksTheTangentAndKeepsTheKeys) {
+TEST(KochanekBartels, ContinuityMinusOneGivesStraightSegments) {
+  // c = -1: each side of a key follows its own chord ("box corners"): leaving p_i along
+  // p_{i+1} - p_i, arriving along p_i - p_{i-1}; every segment, ends included, is the straight
+  // piece between its keys, for uniform and uneven knots, open and closed.
   const std::vector<Point> p = {Point(0.0), Point(1, 1, 0, 0), Point(2, 0, 0, 0), Point(3, 1, 0, 0)};
   KochanekBartelsOptions o;
   o.continuity = {-1.0};
   o.alpha = 0.0;
-  const PiecewiseCubic curve = kochanek_bartels(p, 2, std::nullopt, o);
-  // c = -1: TS_i = p_i - p_{i-1}, TD_i = p_{i+1} - p_i: each side continues the chord of the other.
-  EXPECT_LT(max_abs(curve.evaluate_segment(1, 0.0, 1) - (p[1] - p[0])), kExact);
-  EXPECT_LT(max_abs(curve.evaluate_segment(0, 1.0, 1) - (p[2] - p[1])), kExact);
-  EXPECT_LT(max_abs(curve.evaluate(2.0) - p[2]), kExact);
+  const PiecewiseCubic uniform = kochanek_bartels(p, 2, std::nullopt, o);
+  EXPECT_LT(max_abs(uniform.evaluate_segment(1, 0.0, 1) - (p[2] - p[1])), kExact);
+  EXPECT_LT(max_abs(uniform.evaluate_segment(0, 1.0, 1) - (p[1] - p[0])), kExact);
+  std::mt19937 rng(43);
+  const auto q = random_points(rng, 6, 3);
+  const std::vector<double> times = testing::uneven_times(rng, 6), closed_times = testing::uneven_times(rng, 7);
+  for (bool closed : {false, true}) {
+    o.closed = closed;
+    for (const PiecewiseCubic& curve :
+         {kochanek_bartels(q, 3, std::nullopt, o), kochanek_bartels(q, 3, closed ? closed_times : times, o)}) {
+      for (std::size_t k = 0; k < curve.segment_count(); ++k) {
+        const Point a = q[k], b = q[(k + 1) % q.size()];
+        for (double u = 0.0; u <= 1.0; u += 0.125) {
+          const Point v = curve.evaluate_segment(k, u) - a;
+          // The point's distance from the chord's line.
+          const Point off = v - glm::dot(v, b - a) / glm::dot(b - a, b - a) * (b - a);
+          EXPECT_LT(max_abs(off), kExact) << "segment " << k << ", u = " << u << (closed ? ", closed" : "");
+        }
+      }
+    }
+  }
+}
+
+TEST(KochanekBartels, AgreesWithTheRotationSplineAboutOneAxis) {
+  // Rotations about one fixed axis a by angles theta_i: q_i = (cos(theta_i / 2), sin(theta_i / 2) a).
+  // The rotation spline's arc rates are (theta_{k+1} - theta_k) / h_k a and slerps about a are
+  // linear in the angle, so its angle is the 1-D Kochanek-Bartels spline of the key angles: both
+  // weight the one-sided rates by the Barry-Goldman time weights and have natural open ends
+  // (rotation.hpp). Small key angles keep the keys and each segment's Bezier control rotations
+  // well within half a turn of each other (slerp takes the shorter arc; the 1-D spline never wraps).
+  const Vec3 axis = glm::normalize(Vec3(1.0, 2.0, -0.5));
+  std::mt19937 rng(47);
+  std::uniform_real_distribution<double> angle(-0.7, 0.7);
+  std::vector<Point> angles;
+  std::vector<Quat> keys;
+  for (int i = 0; i < 6; ++i) {
+    const double theta = angle(rng);
+    angles.push_back(Point(theta, 0, 0, 0));
+    keys.push_back(Quat(std::cos(theta / 2), std::sin(theta / 2) * axis.x, std::sin(theta / 2) * axis.y,
+                        std::sin(theta / 2) * axis.z));
+  }
+  struct Tcb {
+    double t, c, b;
+  };
+  for (bool closed : {false, true}) {
+    const std::vector<double> uneven = testing::uneven_times(rng, closed ? 7 : 6);
+    for (const auto& times : {std::optional<std::vector<double>>{}, std::optional<std::vector<double>>{uneven}}) {
+      for (const Tcb& p : {Tcb{0.0, 0.0, 0.0}, Tcb{0.3, -0.6, 0.4}, Tcb{-0.2, 0.8, -0.7}, Tcb{0.0, -1.0, 0.0}}) {
+        RotationSplineOptions ro;
+        ro.method = RotationMethod::KochanekBartels;
+        ro.closed = closed;
+        ro.tension = p.t;
+        ro.continuity = p.c;
+        ro.bias = p.b;
+        const RotationSpline rotation(keys, times, ro);
+        KochanekBartelsOptions ko;
+        ko.tension = {p.t};
+        ko.continuity = {p.c};
+        ko.bias = {p.b};
+        ko.alpha = 0.0;
+        ko.closed = closed;
+        const PiecewiseCubic channel = kochanek_bartels(angles, 1, times, ko);
+        for (int i = 0; i <= 200; ++i) {
+          const double t = channel.t_begin() + (channel.t_end() - channel.t_begin()) * i / 200.0;
+          const double theta = channel.evaluate(t).x;
+          const Quat expected(std::cos(theta / 2), std::sin(theta / 2) * axis.x, std::sin(theta / 2) * axis.y,
+                              std::sin(theta / 2) * axis.z);
+          EXPECT_LT(rotation_angle_between(rotation.evaluate(t), expected), 1e-12)
+              << "t = " << t << ", c = " << p.c << (closed ? ", closed" : "");
+          const Vec3 omega = rotation.angular_velocity(t), expected_omega = channel.evaluate(t, 1).x * axis;
+          EXPECT_LT(glm::length(omega - expected_omega), 1e-11)
+              << "t = " << t << ", c = " << p.c << (closed ? ", closed" : "");
+        }
+      }
+    }
+  }
 }
 
 TEST(KochanekBartels, BadParametersAreRejectedNamingThem) {

@@ -259,22 +259,6 @@ def test_kochanek_bartels_tension_is_the_cardinal_tension():
                                    CatmullRom(points, times, tension=tension).coefficients(), atol=EXACT)
 
 
-def test_kochanek_bartels_uniform_tangents_are_the_papers():
-    # Kochanek & Bartels 1984, eqs. 8-9 (uniform knots), written out here independently.
-    p = RNG.normal(size=(6, 3))
-    tension, continuity, bias = RNG.uniform(-1, 1, 6), RNG.uniform(-1, 1, 6), RNG.uniform(-1, 1, 6)
-    curve = KochanekBartels(p, tension=tension, continuity=continuity, bias=bias, alpha=0.0)
-    i = np.arange(1, 5)
-    t, c, b = (x[i, None] for x in (tension, continuity, bias))
-    back, ahead = p[i] - p[i - 1], p[i + 1] - p[i]
-    source = (1 - t) * (1 - c) * (1 + b) / 2 * back + (1 - t) * (1 + c) * (1 - b) / 2 * ahead
-    destination = (1 - t) * (1 + c) * (1 + b) / 2 * back + (1 - t) * (1 - c) * (1 - b) / 2 * ahead
-    coefficients = curve.coefficients()  # uniform knots: h = 1, dP/dt = dP/du
-    np.testing.assert_allclose(coefficients[i, 1], source, atol=EXACT)
-    np.testing.assert_allclose(coefficients[i - 1, 1] + 2 * coefficients[i - 1, 2] + 3 * coefficients[i - 1, 3],
-                               destination, atol=EXACT)
-
-
 def test_cardinal_uniform_segments_are_the_matrix_form():
     # s = (1 - tension) / 2; P(u) = [u^3 u^2 u 1] M_s [p_{k-1} p_k p_{k+1} p_{k+2}]^T.
     points = RNG.normal(size=(7, 3))

@@ -7,11 +7,14 @@
 // and the Barry-Goldman weights w_in = h_i / (h_{i-1} + h_i), w_out = h_{i-1} / (h_{i-1} + h_i),
 // the tangent leaving p_i (start of segment i) and the one arriving at p_i (end of segment i-1) are
 //
-//   m_i^out = (1 - T)[(1 + B)(1 - C) w_in v_in + (1 - B)(1 + C) w_out v_out]
-//   m_i^in  = (1 - T)[(1 + B)(1 + C) w_in v_in + (1 - B)(1 - C) w_out v_out]
+//   m_i^out = (1 - T)[(1 + B)(1 + C) w_in v_in + (1 - B)(1 - C) w_out v_out]
+//   m_i^in  = (1 - T)[(1 + B)(1 - C) w_in v_in + (1 - B)(1 + C) w_out v_out]
 //
-// With uniform knots (w = 1/2) these are the paper's source and destination tangents TS_i, TD_i
-// (eqs. 8 and 9). For uneven knots the paper rescales TS_i, TD_i by 2 h_i / (h_{i-1} + h_i) and
+// With uniform knots (w = 1/2) these are the paper's tangents (eqs. 8 and 9, as splines-py and
+// TCB tools use them): arriving (1-T)(1-C)(1+B)/2 (p_i - p_{i-1}) + (1-T)(1+C)(1-B)/2 (p_{i+1} - p_i),
+// leaving (1-T)(1+C)(1+B)/2 (p_i - p_{i-1}) + (1-T)(1-C)(1-B)/2 (p_{i+1} - p_i). C = -1 makes each
+// side of a key follow its own chord, so every segment is straight ("box corners"); the rotation
+// splines (rotation.hpp) use the same signs. For uneven knots the paper rescales TS_i, TD_i by 2 h_i / (h_{i-1} + h_i) and
 // 2 h_{i-1} / (h_{i-1} + h_i) (its eq. 12), which at T = C = B = 0 gives the chord average
 // (p_{i+1} - p_{i-1}) / (t_{i+1} - t_{i-1}). PathPace keeps the paper's TCB factors but weights the
 // one-sided slopes like Barry-Goldman, so that T = C = B = 0 is exactly this project's Catmull-Rom
