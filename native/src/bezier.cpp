@@ -1,8 +1,7 @@
 #include "pathpace/bezier.hpp"
 
-#include <numeric>
-
 #include "pathpace/errors.hpp"
+#include "pathpace/knots.hpp"
 
 namespace pathpace {
 
@@ -22,17 +21,13 @@ PiecewiseCubic bezier_path(const std::vector<Point>& controls, int dimension,
   }
   require_finite_points(controls, dimension, "control_points");
   const std::size_t segment_count = closed ? n / 3 : (n - 1) / 3;
-  std::vector<double> knots;
   if (times) {
     if (times->size() != segment_count + 1)
       fail("times must have ", segment_count + 1, " entries (one per anchor", closed ? ", plus the time back at the first" : "",
            ") for ", segment_count, " Bezier segments, got ", times->size());
     require_strictly_increasing(*times, "times");
-    knots = *times;
-  } else {
-    knots.resize(segment_count + 1);
-    std::iota(knots.begin(), knots.end(), 0.0);
   }
+  std::vector<double> knots = times ? *times : uniform_knots(segment_count);
   std::vector<CubicSegment> segments(segment_count);
   for (std::size_t j = 0; j < segment_count; ++j) {
     const std::size_t a = 3 * j;

@@ -1,8 +1,7 @@
 #include "pathpace/bspline.hpp"
 
-#include <numeric>
-
 #include "pathpace/errors.hpp"
+#include "pathpace/knots.hpp"
 
 namespace pathpace {
 
@@ -27,9 +26,7 @@ PiecewiseCubic uniform_bspline(const std::vector<Point>& controls, int dimension
     s.c1 = (-3.0 * w0 + 3.0 * w2) / 6.0;
     s.c0 = (w0 + 4.0 * w1 + w2) / 6.0;
   }
-  std::vector<double> knots(segment_count + 1);
-  std::iota(knots.begin(), knots.end(), 0.0);
-  return PiecewiseCubic(std::move(knots), std::move(segments), dimension, closed);
+  return PiecewiseCubic(uniform_knots(segment_count), std::move(segments), dimension, closed);
 }
 
 }  // namespace pathpace

@@ -21,23 +21,15 @@ std::vector<Point> catmull_rom_tangents(const std::vector<Point>& points, const 
                                         bool closed) {
   const std::size_t n = points.size();
   std::vector<Point> tangents(n);
-  if (closed) {
-    // Knot of the neighbour across the seam: shift by the period.
-    const double period = knots[n] - knots[0];
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-      const double t_prev = i == 0 ? knots[n - 1] - period : knots[i - 1];
-      const double t_next = knots[i + 1];
-      tangents[i] = barry_goldman_tangent(points[prev], points[i], points[next], t_prev, knots[i], t_next);
-    }
-    return tangents;
-  }
-  if (n == 2) {  // a single segment with both ends natural is the straight line
+  if (!closed && n == 2) {  // a single segment with both ends natural is the straight line
     tangents[0] = tangents[1] = (points[1] - points[0]) / (knots[1] - knots[0]);
     return tangents;
   }
-  for (std::size_t i = 1; i + 1 < n; ++i)
-    tangents[i] = barry_goldman_tangent(points[i - 1], points[i], points[i + 1], knots[i - 1], knots[i], knots[i + 1]);
+  // Closed: every key, the neighbours across the seam included; open: the interior keys.
+  for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
+    const KeyNeighbours k = key_neighbours(knots, n, i, closed);
+    tangents[i] = barry_goldman_tangent(points[k.previous], points[i], points[k.next], k.t_previous, knots[i], k.t_next);
+  }
   return tangents;
 }
 

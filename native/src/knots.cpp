@@ -33,6 +33,19 @@ std::vector<double> checked_times(const std::vector<double>& times, std::size_t 
   return times;
 }
 
+std::vector<double> uniform_knots(std::size_t segments) {
+  std::vector<double> knots(segments + 1);
+  for (std::size_t i = 0; i <= segments; ++i) knots[i] = static_cast<double>(i);
+  return knots;
+}
+
+KeyNeighbours key_neighbours(const std::vector<double>& knots, std::size_t point_count, std::size_t i, bool closed) {
+  if (!closed) return {i - 1, i + 1, knots[i - 1], knots[i + 1]};
+  const std::size_t n = point_count;
+  const double period = knots[n] - knots[0];
+  return {(i + n - 1) % n, (i + 1) % n, i == 0 ? knots[n - 1] - period : knots[i - 1], knots[i + 1]};
+}
+
 std::vector<double> resolve_knots(const std::vector<Point>& points, const std::optional<std::vector<double>>& times,
                                   double alpha, bool closed) {
   return times ? checked_times(*times, points.size(), closed) : knots_from_alpha(points, alpha, closed);

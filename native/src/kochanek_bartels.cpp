@@ -39,25 +39,18 @@ OneSidedTangents kochanek_bartels_tangents(const std::vector<Point>& points, con
                                            const std::vector<double>& bias, bool closed) {
   const std::size_t n = points.size();
   OneSidedTangents m{std::vector<Point>(n, Point(0.0)), std::vector<Point>(n, Point(0.0))};
-  if (closed) {
-    // The neighbour across the seam sits one period earlier (as in catmull_rom_tangents).
-    const double period = knots[n] - knots[0];
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t prev = (i + n - 1) % n, next = (i + 1) % n;
-      const double t_prev = i == 0 ? knots[n - 1] - period : knots[i - 1];
-      tcb_tangents(points[prev], points[i], points[next], t_prev, knots[i], knots[i + 1], tension[i], continuity[i],
-                   bias[i], m.incoming[i], m.outgoing[i]);
-    }
-    return m;
-  }
-  if (n == 2) {  // one segment with both ends natural: the straight line
+  if (!closed && n == 2) {  // one segment with both ends natural: the straight line
     const Point slope = (points[1] - points[0]) / (knots[1] - knots[0]);
     m.incoming = m.outgoing = {slope, slope};
     return m;
   }
-  for (std::size_t i = 1; i + 1 < n; ++i)
-    tcb_tangents(points[i - 1], points[i], points[i + 1], knots[i - 1], knots[i], knots[i + 1], tension[i],
+  // Closed: every key, the neighbours across the seam included; open: the interior keys.
+  for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
+    const KeyNeighbours k = key_neighbours(knots, n, i, closed);
+    tcb_tangents(points[k.previous], points[i], points[k.next], k.t_previous, knots[i], k.t_next, tension[i],
                  continuity[i], bias[i], m.incoming[i], m.outgoing[i]);
+  }
+  if (closed) return m;
   // Natural ends against the tangent that the end segment actually uses at its other key.
   m.outgoing[0] = m.incoming[0] = natural_end_tangent(points[1] - points[0], knots[1] - knots[0], m.incoming[1]);
   m.incoming[n - 1] = m.outgoing[n - 1] =

@@ -16,12 +16,6 @@ EndCondition parse_end_condition(const std::string& name) { return parse_named(n
 
 namespace {
 
-std::vector<double> uniform_knots(std::size_t count) {
-  std::vector<double> knots(count);
-  for (std::size_t i = 0; i < count; ++i) knots[i] = static_cast<double>(i);
-  return knots;
-}
-
 // Tangents of the quadratic through three points at t0 < t1 < t2 (Newton form): a single
 // cubic with not-a-knot ends through three points is this parabola.
 std::vector<Point> parabola_tangents(const std::vector<Point>& p, const std::vector<double>& t) {
@@ -41,7 +35,7 @@ PiecewiseCubic natural_cubic(const std::vector<Point>& points, int dimension,
   require_point_count(points.size(), closed ? 3 : 2, closed ? "a closed natural cubic spline" : "a natural cubic spline");
   require_finite_points(points, dimension, "points");
   const std::size_t n = points.size();
-  const std::vector<double> knots = times ? checked_times(*times, n, closed) : uniform_knots(closed ? n + 1 : n);
+  const std::vector<double> knots = times ? checked_times(*times, n, closed) : uniform_knots(closed ? n : n - 1);
 
   // Interval lengths h_i and chord slopes d_i, for i over the segments (closed: n of them).
   const std::size_t segments = closed ? n : n - 1;

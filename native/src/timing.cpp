@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pathpace/constants.hpp"
 #include "pathpace/errors.hpp"
 #include "pathpace/monotone.hpp"
 #include "pathpace/names.hpp"
@@ -10,8 +11,6 @@
 namespace pathpace {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void require_span(double start, double end) {
   require_finite(start, "start");

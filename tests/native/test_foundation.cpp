@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "pathpace/catmull_rom.hpp"
+#include "pathpace/knots.hpp"
 #include "pathpace/natural.hpp"
 #include "pathpace/tridiagonal.hpp"
 #include "test_support.hpp"
@@ -78,6 +79,26 @@ TEST(CatmullRom, RepeatedPointsAreRejectedWithAlphaAndAcceptedUniform) {
   EXPECT_EQ(uniform.evaluate(1.0), Point(1, 0, 0, 0));
   EXPECT_EQ(uniform.evaluate(2.0), Point(1, 0, 0, 0));
   EXPECT_EQ(uniform.segment_count(), 3u);
+}
+
+TEST(Knots, UniformKnotsAndTheSeamNeighbours) {
+  EXPECT_EQ(uniform_knots(3), (std::vector<double>{0.0, 1.0, 2.0, 3.0}));
+  // Closed, 3 keys on knots 1, 2, 4 and back at 7 (period 6): key 0's previous neighbour is key 2
+  // one period earlier (4 - 6), key 2's next one is key 0 at the closing knot 7.
+  const std::vector<double> knots = {1.0, 2.0, 4.0, 7.0};
+  const KeyNeighbours first = key_neighbours(knots, 3, 0, true), last = key_neighbours(knots, 3, 2, true);
+  EXPECT_EQ(first.previous, 2u);
+  EXPECT_EQ(first.t_previous, -2.0);
+  EXPECT_EQ(first.next, 1u);
+  EXPECT_EQ(first.t_next, 2.0);
+  EXPECT_EQ(last.previous, 1u);
+  EXPECT_EQ(last.next, 0u);
+  EXPECT_EQ(last.t_next, 7.0);
+  const KeyNeighbours open = key_neighbours({0.0, 1.0, 3.0}, 3, 1, false);
+  EXPECT_EQ(open.previous, 0u);
+  EXPECT_EQ(open.next, 2u);
+  EXPECT_EQ(open.t_previous, 0.0);
+  EXPECT_EQ(open.t_next, 3.0);
 }
 
 TEST(Validation, MessagesQuoteTheOffendingValue) {

@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "pathpace/constants.hpp"
 #include "pathpace/timing.hpp"
 
 namespace pathpace::testing {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Central differences with step h: truncation ~ h^2 |phi'''| / 6 with |phi'''| ~ |phi'| / w^2 for
 // a ramp or key interval w frames wide (w >= 1 here), roundoff ~ 1e-16 / h; at h = 1e-4 both stay
 // below 1e-8 of the largest rate (or acceleration) of the timing, checked at 1e-7 of it.

@@ -18,8 +18,21 @@ std::vector<double> knots_from_alpha(const std::vector<Point>& points, double al
 // curves one more, the time at which the curve is back at the first point. Validated.
 std::vector<double> checked_times(const std::vector<double>& times, std::size_t point_count, bool closed);
 
+// Uniform knots 0, 1, ..., segments: the default parametrization of every builder without times.
+std::vector<double> uniform_knots(std::size_t segments);
+
 // Either of the above: explicit times when given, else the alpha parametrization.
 std::vector<double> resolve_knots(const std::vector<Point>& points, const std::optional<std::vector<double>>& times,
                                   double alpha, bool closed);
+
+// The neighbours of key i among point_count keys and their knot times, for the three-point
+// tangent rules (Catmull-Rom, Kochanek-Bartels). Open curves: interior keys, i - 1 and i + 1.
+// Closed curves (knots of point_count + 1 entries): the neighbour across the seam is the other
+// end's key, its time shifted by the period t_n - t_0, so the rule sees one continuous curve.
+struct KeyNeighbours {
+  std::size_t previous, next;
+  double t_previous, t_next;
+};
+KeyNeighbours key_neighbours(const std::vector<double>& knots, std::size_t point_count, std::size_t i, bool closed);
 
 }  // namespace pathpace
