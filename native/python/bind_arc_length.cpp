@@ -85,8 +85,9 @@ Arc-length parametrization of a PiecewiseCubic: adaptive per-segment Gauss-Legen
 Parameters t are in the curve's knot units, distances in the points' units; float64 throughout.
 )doc");
   arc.def(py::init<PiecewiseCubic, double>(), py::arg("curve"), py::arg("tolerance") = kDefaultArcLengthTolerance,
-          "Integrates the curve's speed to the relative tolerance (1e-14..1e-2). ValueError for a curve of "
-          "zero length.")
+          py::call_guard<py::gil_scoped_release>(),
+          "Integrates the curve's speed to the relative tolerance (1e-14..1e-2); the GIL is released. "
+          "ValueError for a curve of zero length.")
       .def_property_readonly("tolerance", &ArcLength::tolerance, "Relative tolerance of distance() vs length.")
       .def_property_readonly("interval_count", &ArcLength::interval_count,
                              "Number of adaptive sub-intervals the integration used (>= 2 per segment).");
@@ -97,7 +98,8 @@ The lecture notes' table: `samples` equal parameter steps, cumulative chord leng
 differencing), linear interpolation both ways. Error O(1/samples^2); length is biased low.
 )doc");
   table.def(py::init<PiecewiseCubic, std::size_t>(), py::arg("curve"), py::arg("samples"),
-            "samples >= 1 parameter steps over the whole domain. ValueError for zero length.")
+            py::call_guard<py::gil_scoped_release>(),
+            "samples >= 1 parameter steps over the whole domain; the GIL is released. ValueError for zero length.")
       .def_property_readonly("samples", &ArcLengthTable::samples, "Number of parameter steps.")
       .def_property_readonly(
           "parameters", [](const ArcLengthTable& t) { return to_array(t.parameters()); },
@@ -112,8 +114,9 @@ A curve travelled according to a Timing: at frame f the object has covered lengt
 of the curve. One arc-length inverse per sample; sorted frames continue from the previous one.
 )doc")
       .def(py::init<PiecewiseCubic, Timing, double>(), py::arg("curve"), py::arg("timing"),
-           py::arg("tolerance") = kDefaultArcLengthTolerance,
-           "Wraps copies of curve and timing; the arc length is integrated to tolerance (relative).")
+           py::arg("tolerance") = kDefaultArcLengthTolerance, py::call_guard<py::gil_scoped_release>(),
+           "Wraps copies of curve and timing; the arc length is integrated to tolerance (relative), the GIL "
+           "released.")
       .def_property_readonly("length", &MotionPath::length, "Arc length of the curve (distance units).")
       .def_property_readonly("dimension", &MotionPath::dimension, "Point dimension D.")
       .def_property_readonly(

@@ -39,7 +39,7 @@ void bind_spline_family(py::module_& m) {
   m.def(
       "kochanek_bartels",
       [](const DoubleArray& points, const std::optional<DoubleArray>& times, const DoubleArray& tension,
-         const DoubleArray& continuity, const DoubleArray& bias, double alpha, bool closed) {
+         const DoubleArray& continuity, const DoubleArray& bias, std::optional<double> alpha, bool closed) {
         const PointArray p = points_from_array(points);
         KochanekBartelsOptions options;
         options.tension = per_key_values(tension, "tension");
@@ -50,9 +50,10 @@ void bind_spline_family(py::module_& m) {
         return kochanek_bartels(p.points, p.dimension, optional_times(times), options);
       },
       py::arg("points"), py::arg("times") = py::none(), py::arg("tension") = 0.0, py::arg("continuity") = 0.0,
-      py::arg("bias") = 0.0, py::arg("alpha") = 0.5, py::arg("closed") = false,
+      py::arg("bias") = 0.0, py::arg("alpha") = py::none(), py::arg("closed") = false,
       "Kochanek-Bartels (TCB) curve through points (N, D) or (N,). tension, continuity, bias: float or (N,). "
-      "Knots: times (N,), (N + 1,) when closed, or from alpha. T = C = B = 0 is catmull_rom; open ends natural.");
+      "Knots: times (N,), (N + 1,) when closed, or from alpha (None: 0.5; with times: ValueError). T = C = B = 0 "
+      "is catmull_rom; open ends natural.");
 
   m.def(
       "bezier_path",
@@ -68,8 +69,6 @@ void bind_spline_family(py::module_& m) {
       "bezier_point",
       [](const DoubleArray& control_points, const py::object& u, int derivative) {
         const PointArray c = points_from_array(control_points, "control_points");
-        if (c.points.empty()) fail("a Bezier curve needs at least 1 control point, got 0");
-        if (derivative < 0) fail("derivative must be >= 0, got ", derivative);
         return bulk(u, c.dimension, [&](const double* in, std::size_t count, double* out) {
           bezier_points(c.points, c.dimension, in, count, derivative, out);
         });

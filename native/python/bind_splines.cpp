@@ -10,7 +10,6 @@ namespace pathpace::python {
 namespace {
 
 py::array_t<double> evaluate(const PiecewiseCubic& curve, const py::object& t, int derivative) {
-  if (derivative < 0 || derivative > 2) fail("derivative must be 0, 1 or 2, got ", derivative);
   return bulk(t, curve.dimension(), [&](const double* in, std::size_t count, double* out) {
     curve.evaluate_many(in, count, derivative, out);
   });
@@ -73,16 +72,16 @@ Every PathPace spline is one of these; evaluation, derivatives and Bezier export
 
   m.def(
       "catmull_rom",
-      [](const DoubleArray& points, const std::optional<DoubleArray>& times, double alpha, double tension,
-         bool closed) {
+      [](const DoubleArray& points, const std::optional<DoubleArray>& times, std::optional<double> alpha,
+         double tension, bool closed) {
         const PointArray p = points_from_array(points);
         return catmull_rom(p.points, p.dimension, optional_times(times), CatmullRomOptions{alpha, tension, closed});
       },
-      py::arg("points"), py::arg("times") = py::none(), py::arg("alpha") = 0.5, py::arg("tension") = 0.0,
+      py::arg("points"), py::arg("times") = py::none(), py::arg("alpha") = py::none(), py::arg("tension") = 0.0,
       py::arg("closed") = false,
       "Catmull-Rom (Cardinal with tension != 0) curve through points (N, D) or (N,). Knots: times (N,), "
-      "(N + 1,) when closed, or from alpha (0 uniform, 0.5 centripetal, 1 chordal). Open ends have zero "
-      "second derivative.");
+      "(N + 1,) when closed, or from alpha (0 uniform, 0.5 centripetal, 1 chordal; None: 0.5); alpha "
+      "together with times raises ValueError. Open ends have zero second derivative.");
 
   m.def(
       "natural_cubic",

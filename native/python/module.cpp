@@ -10,6 +10,7 @@ void bind_spline_family(py::module_& m);
 void bind_timing(py::module_& m); void bind_arc_length(py::module_& m);  // timing first: MotionPath takes a Timing
 void bind_euler(py::module_& m);
 void bind_rotation(py::module_& m);
+void bind_names(py::module_& m);
 }  // namespace pathpace::python
 
 PYBIND11_MODULE(_native, m) {
@@ -19,4 +20,5 @@ PYBIND11_MODULE(_native, m) {
   pathpace::python::bind_timing(m); pathpace::python::bind_arc_length(m);
   pathpace::python::bind_euler(m);
   pathpace::python::bind_rotation(m);
+  pathpace::python::bind_names(m);
 }

@@ -8,14 +8,9 @@
 
 namespace pathpace {
 
-namespace {
-constexpr Named<Extrapolation> kExtrapolations[] = {
-    {Extrapolation::Clamp, "clamp"}, {Extrapolation::Linear, "linear"}, {Extrapolation::Cyclic, "cyclic"}};
-}  // namespace
+Extrapolation parse_extrapolation(const std::string& name) { return parse_named(name, kExtrapolationNames, "extrapolation"); }
 
-Extrapolation parse_extrapolation(const std::string& name) { return parse_named(name, kExtrapolations, "extrapolation"); }
-
-const char* extrapolation_name(Extrapolation mode) { return name_of(mode, kExtrapolations); }
+const char* extrapolation_name(Extrapolation mode) { return name_of(mode, kExtrapolationNames); }
 
 CubicSegment hermite_segment(const Point& p0, const Point& m0, const Point& p1, const Point& m1, double h) {
   // Hermite basis in u = (t - t_k)/h; tangents scale by h because dP/du = h dP/dt.
@@ -84,39 +79,46 @@ std::size_t PiecewiseCubic::find_segment_from(double t, std::size_t hint) const 
   return find_segment(t);
 }
 
-Point PiecewiseCubic::evaluate_segment(std::size_t k, double u, int derivative) const {
+namespace {
+
+// The one check of the derivative argument, at every public entry point (evaluate,
+// evaluate_many, evaluate_segment); the internal paths below trust it.
+void require_derivative(int derivative) {
+  if (derivative < 0 || derivative > 2) fail("derivative must be 0, 1 or 2, got ", derivative);
+}
+
+}  // namespace
+
+Point PiecewiseCubic::segment_point(std::size_t k, double u, int derivative) const {
   const CubicSegment& s = segments_[k];
   const double h = knots_[k + 1] - knots_[k];
-  switch (derivative) {
-    case 0:
-      return s.c0 + u * (s.c1 + u * (s.c2 + u * s.c3));  // Horner
-    case 1:
-      return (s.c1 + u * (2.0 * s.c2 + u * 3.0 * s.c3)) / h;
-    case 2:
-      return (2.0 * s.c2 + 6.0 * u * s.c3) / (h * h);
-    default:
-      fail("derivative must be 0, 1 or 2, got ", derivative);
-  }
+  if (derivative == 0) return s.c0 + u * (s.c1 + u * (s.c2 + u * s.c3));  // Horner
+  if (derivative == 1) return (s.c1 + u * (2.0 * s.c2 + u * 3.0 * s.c3)) / h;
+  return (2.0 * s.c2 + 6.0 * u * s.c3) / (h * h);
+}
+
+Point PiecewiseCubic::evaluate_segment(std::size_t k, double u, int derivative) const {
+  require_derivative(derivative);
+  return segment_point(k, u, derivative);
 }
 
 Point PiecewiseCubic::evaluate_hinted(double t, int derivative, std::size_t& hint) const {
-  if (derivative < 0 || derivative > 2) fail("derivative must be 0, 1 or 2, got ", derivative);
   if (std::isnan(t)) fail("parameter must not be NaN");
   const double begin = t_begin(), end = t_end();
   if (t < begin || t > end) {
     switch (extrapolation_) {
       case Extrapolation::Clamp: {
         if (derivative != 0) return Point(0.0);
-        return t < begin ? segments_.front().c0 : evaluate_segment(segments_.size() - 1, 1.0, 0);
+        return t < begin ? segments_.front().c0 : segment_point(segments_.size() - 1, 1.0, 0);
       }
       case Extrapolation::Linear: {
         const bool before = t < begin;
         const std::size_t k = before ? 0 : segments_.size() - 1;
         const double u = before ? 0.0 : 1.0;
         if (derivative == 2) return Point(0.0);
-        const Point tangent = evaluate_segment(k, u, 1);
+        const Point tangent = segment_point(k, u, 1);
         if (derivative == 1) return tangent;
-        return evaluate_segment(k, u, 0) + tangent * (t - (before ? begin : end));
+        return segment_point(k, u, 0) + tangent * (t - (before ? begin : end));
       }
       case Extrapolation::Cyclic: {
         if (!std::isfinite(t)) fail("parameter must be finite for cyclic extrapolation, got ", t);
@@ -130,15 +132,17 @@ Point PiecewiseCubic::evaluate_hinted(double t, int derivative, std::size_t& hin
   }
   hint = find_segment_from(t, hint);
   const double u = (t - knots_[hint]) / (knots_[hint + 1] - knots_[hint]);
-  return evaluate_segment(hint, u, derivative);
+  return segment_point(hint, u, derivative);
 }
 
 Point PiecewiseCubic::evaluate(double t, int derivative) const {
+  require_derivative(derivative);
   std::size_t hint = 0;
   return evaluate_hinted(t, derivative, hint);
 }
 
 void PiecewiseCubic::evaluate_many(const double* t, std::size_t count, int derivative, double* out) const {
+  require_derivative(derivative);
   std::size_t hint = 0;
   for (std::size_t i = 0; i < count; ++i) {
     const Point p = evaluate_hinted(t[i], derivative, hint);

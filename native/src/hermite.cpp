@@ -14,8 +14,8 @@ PiecewiseCubic hermite(const std::vector<Point>& points, const std::vector<Point
          " tangents");
   require_finite_points(points, dimension, "points");
   require_finite_points(tangents, dimension, "tangents");
-  // alpha = 0 is the uniform parametrization 0, 1, ..., N - 1 (closed: ..., N).
-  const std::vector<double> knots = resolve_knots(points, times, 0.0, closed);
+  const std::size_t n = points.size();
+  const std::vector<double> knots = times ? checked_times(*times, n, closed) : uniform_knots(closed ? n : n - 1);
   return PiecewiseCubic::from_hermite(knots, points, tangents, dimension, closed);
 }
 

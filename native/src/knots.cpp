@@ -47,8 +47,12 @@ KeyNeighbours key_neighbours(const std::vector<double>& knots, std::size_t point
 }
 
 std::vector<double> resolve_knots(const std::vector<Point>& points, const std::optional<std::vector<double>>& times,
-                                  double alpha, bool closed) {
-  return times ? checked_times(*times, points.size(), closed) : knots_from_alpha(points, alpha, closed);
+                                  std::optional<double> alpha, bool closed) {
+  if (times && alpha)
+    fail("alpha sets the knots only when no times are given; got alpha = ", *alpha,
+         " together with times (pass one or the other)");
+  return times ? checked_times(*times, points.size(), closed)
+               : knots_from_alpha(points, alpha.value_or(kDefaultAlpha), closed);
 }
 
 }  // namespace pathpace

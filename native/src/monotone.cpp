@@ -9,13 +9,8 @@
 
 namespace pathpace {
 
-namespace {
-constexpr Named<MonotoneMethod> kMonotoneMethods[] = {{MonotoneMethod::Steffen, "steffen"},
-                                                     {MonotoneMethod::Pchip, "pchip"}};
-}  // namespace
-
 MonotoneMethod parse_monotone_method(const std::string& name) {
-  return parse_named(name, kMonotoneMethods, "monotone method");
+  return parse_named(name, kMonotoneMethodNames, "monotone method");
 }
 
 namespace {

@@ -1,5 +1,8 @@
 #include "pathpace/natural.hpp"
 
+#include <sstream>
+#include <string>
+
 #include "pathpace/errors.hpp"
 #include "pathpace/knots.hpp"
 #include "pathpace/names.hpp"
@@ -7,14 +10,18 @@
 
 namespace pathpace {
 
-namespace {
-constexpr Named<EndCondition> kEndConditions[] = {
-    {EndCondition::Natural, "natural"}, {EndCondition::Clamped, "clamped"}, {EndCondition::NotAKnot, "not_a_knot"}};
-}  // namespace
-
-EndCondition parse_end_condition(const std::string& name) { return parse_named(name, kEndConditions, "end condition"); }
+EndCondition parse_end_condition(const std::string& name) { return parse_named(name, kEndConditionNames, "end condition"); }
 
 namespace {
+
+// "(x, y, z)" with the point's first `dimension` components, for messages.
+std::string point_string(const Point& p, int dimension) {
+  std::ostringstream out;
+  out << "(";
+  for (int d = 0; d < dimension; ++d) out << (d ? ", " : "") << p[d];
+  out << ")";
+  return out.str();
+}
 
 // Tangents of the quadratic through three points at t0 < t1 < t2 (Newton form): a single
 // cubic with not-a-knot ends through three points is this parabola.
@@ -34,6 +41,14 @@ PiecewiseCubic natural_cubic(const std::vector<Point>& points, int dimension,
   const bool closed = options.closed;
   require_point_count(points.size(), closed ? 3 : 2, closed ? "a closed natural cubic spline" : "a natural cubic spline");
   require_finite_points(points, dimension, "points");
+  if (options.end != EndCondition::Clamped && (options.start_tangent || options.end_tangent)) {
+    const bool start = options.start_tangent.has_value();
+    fail(start ? "start_tangent" : "end_tangent", " applies to end='clamped' only, got ", start ? "start_tangent" : "end_tangent",
+         " = ", point_string(start ? *options.start_tangent : *options.end_tangent, dimension), " with end='",
+         name_of(options.end, kEndConditionNames), "'");
+  }
+  if (closed && options.end == EndCondition::Clamped)
+    fail("end='clamped' needs the ends of an open spline; a closed spline (closed=True) is periodic and has none");
   const std::size_t n = points.size();
   const std::vector<double> knots = times ? checked_times(*times, n, closed) : uniform_knots(closed ? n : n - 1);
 

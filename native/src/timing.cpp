@@ -70,17 +70,10 @@ void require_in_span(double frame, double start, double end, const char* name) {
 
 }  // namespace
 
-namespace {
-constexpr Named<EaseShape> kEaseShapes[] = {{EaseShape::Sine, "sine"},
-                                           {EaseShape::Parabolic, "parabolic"},
-                                           {EaseShape::Cubic, "cubic"},
-                                           {EaseShape::Quintic, "quintic"}};
-}  // namespace
-
-EaseShape parse_ease_shape(const std::string& name) { return parse_named(name, kEaseShapes, "ease shape"); }
+EaseShape parse_ease_shape(const std::string& name) { return parse_named(name, kEaseShapeNames, "ease shape"); }
 
 const char* ease_shape_name(EaseShape shape) {
-  return name_of(shape, kEaseShapes);
+  return name_of(shape, kEaseShapeNames);
 }
 
 namespace {

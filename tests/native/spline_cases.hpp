@@ -82,13 +82,14 @@ inline std::vector<SplineCase> spline_cases() {
   for (double alpha : {0.0, 0.5, 1.0}) {
     cases.push_back({"catmull_rom_alpha_" + std::to_string(alpha).substr(0, 3),
                      [alpha](const std::vector<Point>& p, int d, const OptionalTimes& t, bool closed) {
-                       return catmull_rom(p, d, t, CatmullRomOptions{alpha, 0.0, closed});
+                       // alpha sets the knots only without times (with times it would throw).
+                       return catmull_rom(p, d, t, CatmullRomOptions{t ? std::nullopt : std::optional(alpha), 0.0, closed});
                      },
                      true, 1, true, true});
   }
   cases.push_back({"cardinal_tension_0.3",
                    [](const std::vector<Point>& p, int d, const OptionalTimes& t, bool closed) {
-                     return catmull_rom(p, d, t, CatmullRomOptions{0.5, 0.3, closed});
+                     return catmull_rom(p, d, t, CatmullRomOptions{std::nullopt, 0.3, closed});
                    },
                    true, 1, true, true});
   cases.push_back({"natural_cubic",
@@ -133,7 +134,7 @@ inline std::vector<SplineCase> spline_cases() {
                        o.continuity[i] = 0.3 + 0.2 * std::cos(2.0 * i);
                        o.bias[i] = 0.4 * std::sin(3.0 * i);
                      }
-                     o.alpha = 1.0;
+                     if (!t) o.alpha = 1.0;
                      o.closed = closed;
                      return kochanek_bartels(p, d, t, o);
                    },

@@ -8,6 +8,7 @@
 
 #include "pathpace/catmull_rom.hpp"
 #include "pathpace/knots.hpp"
+#include "pathpace/kochanek_bartels.hpp"
 #include "pathpace/natural.hpp"
 #include "pathpace/tridiagonal.hpp"
 #include "test_support.hpp"
@@ -115,6 +116,31 @@ TEST(Validation, MessagesQuoteTheOffendingValue) {
   EXPECT_EQ(testing::error_of([&] { catmull_rom(p, 2, std::nullopt, CatmullRomOptions{1.5, 0.0, false}); }), "alpha must be in [0, 1], got 1.5");
   EXPECT_EQ(testing::error_of([&] { natural_cubic(p, 2, std::nullopt, NaturalCubicOptions{EndCondition::Clamped, {}, {}, false}); }),
             "end condition 'clamped' needs start_tangent and end_tangent");
+}
+
+TEST(Validation, OptionsThatWouldBeIgnoredAreRejected) {
+  const std::vector<Point> p = {Point(0.0), Point(1, 0, 0, 0), Point(2, 1, 0, 0)};
+  const std::vector<double> times = {0.0, 1.0, 3.0};
+  // alpha only sets knots when no times are given.
+  EXPECT_EQ(testing::error_of([&] { catmull_rom(p, 2, times, CatmullRomOptions{0.5, 0.0, false}); }),
+            "alpha sets the knots only when no times are given; got alpha = 0.5 together with times (pass one or the other)");
+  KochanekBartelsOptions kb;
+  kb.alpha = 1.0;
+  EXPECT_NE(testing::error_of([&] { kochanek_bartels(p, 2, times, kb); }).find("got alpha = 1 together with times"),
+            std::string::npos);
+  // Tangents only apply to clamped ends; clamped ends only to open splines.
+  NaturalCubicOptions natural;
+  natural.start_tangent = Point(1, 2, 0, 0);
+  EXPECT_EQ(testing::error_of([&] { natural_cubic(p, 2, std::nullopt, natural); }),
+            "start_tangent applies to end='clamped' only, got start_tangent = (1, 2) with end='natural'");
+  NaturalCubicOptions not_a_knot;
+  not_a_knot.end = EndCondition::NotAKnot;
+  not_a_knot.end_tangent = Point(0.5, 0, 0, 0);
+  EXPECT_EQ(testing::error_of([&] { natural_cubic(p, 2, std::nullopt, not_a_knot); }),
+            "end_tangent applies to end='clamped' only, got end_tangent = (0.5, 0) with end='not_a_knot'");
+  const NaturalCubicOptions clamped_closed{EndCondition::Clamped, Point(1, 0, 0, 0), Point(1, 0, 0, 0), true};
+  EXPECT_EQ(testing::error_of([&] { natural_cubic(p, 2, std::nullopt, clamped_closed); }),
+            "end='clamped' needs the ends of an open spline; a closed spline (closed=True) is periodic and has none");
 }
 
 TEST(NaturalCubic, ClampedEndsHaveTheGivenTangents) {

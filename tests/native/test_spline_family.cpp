@@ -131,7 +131,7 @@ TEST(KochanekBartels, ZeroTcbIsCatmullRomForEveryKnotSequence) {
       KochanekBartelsOptions o;
       o.closed = closed;
       expect_same_curve(kochanek_bartels(points, dim, times, o),
-                        catmull_rom(points, dim, times, CatmullRomOptions{0.5, 0.0, closed}), kExact);
+                        catmull_rom(points, dim, times, CatmullRomOptions{std::nullopt, 0.0, closed}), kExact);
     }
   }
 }
@@ -143,7 +143,7 @@ TEST(KochanekBartels, TensionAloneIsTheCardinalSpline) {
   for (double tension : {-0.5, 0.3, 1.0}) {
     KochanekBartelsOptions o;
     o.tension = {tension};
-    expect_same_curve(kochanek_bartels(points, 2, times, o), catmull_rom(points, 2, times, CatmullRomOptions{0.5, tension, false}),
+    expect_same_curve(kochanek_bartels(points, 2, times, o), catmull_rom(points, 2, times, CatmullRomOptions{std::nullopt, tension, false}),
                       kExact);
   }
 }
@@ -201,8 +201,10 @@ TEST(KochanekBartels, ContinuityMinusOneGivesStraightSegments) {
   const std::vector<double> times = testing::uneven_times(rng, 6), closed_times = testing::uneven_times(rng, 7);
   for (bool closed : {false, true}) {
     o.closed = closed;
+    KochanekBartelsOptions timed = o;
+    timed.alpha = std::nullopt;
     for (const PiecewiseCubic& curve :
-         {kochanek_bartels(q, 3, std::nullopt, o), kochanek_bartels(q, 3, closed ? closed_times : times, o)}) {
+         {kochanek_bartels(q, 3, std::nullopt, o), kochanek_bartels(q, 3, closed ? closed_times : times, timed)}) {
       for (std::size_t k = 0; k < curve.segment_count(); ++k) {
         const Point a = q[k], b = q[(k + 1) % q.size()];
         for (double u = 0.0; u <= 1.0; u += 0.125) {
@@ -252,7 +254,7 @@ TEST(KochanekBartels, AgreesWithTheRotationSplineAboutOneAxis) {
         ko.tension = {p.t};
         ko.continuity = {p.c};
         ko.bias = {p.b};
-        ko.alpha = 0.0;
+        if (!times) ko.alpha = 0.0;  // uniform knots, as the rotation spline's default
         ko.closed = closed;
         const PiecewiseCubic channel = kochanek_bartels(angles, 1, times, ko);
         for (int i = 0; i <= 200; ++i) {

@@ -22,7 +22,9 @@
 namespace pathpace {
 
 struct CatmullRomOptions {
-  double alpha = 0.5;    // knot exponent when no times are given: 0 uniform, 0.5 centripetal, 1 chordal
+  // Knot exponent when no times are given: 0 uniform, 0.5 centripetal, 1 chordal; not given:
+  // kDefaultAlpha (0.5). Given together with times it throws.
+  std::optional<double> alpha;
   double tension = 0.0;  // Cardinal tension: tangents scaled by (1 - tension); 0 is Catmull-Rom
   bool closed = false;   // cyclic curve through all points and back to the first
 };

@@ -22,6 +22,8 @@
 
 #include <glm/vec4.hpp>
 
+#include "pathpace/names.hpp"
+
 namespace pathpace {
 
 using Point = glm::dvec4;
@@ -36,6 +38,10 @@ enum class Extrapolation {
   Linear,  // continue along the end tangent (second derivative zero)
   Cyclic,  // repeat the curve with period t_S - t_0
 };
+
+// The option names, in this order everywhere (exported to Python as option_names["extrapolation"]).
+inline constexpr Named<Extrapolation> kExtrapolationNames[] = {
+    {Extrapolation::Clamp, "clamp"}, {Extrapolation::Linear, "linear"}, {Extrapolation::Cyclic, "cyclic"}};
 
 // "clamp" / "linear" / "cyclic" <-> Extrapolation; an unknown name throws naming the accepted ones.
 Extrapolation parse_extrapolation(const std::string& name);
@@ -80,6 +86,7 @@ class PiecewiseCubic {
   Point evaluate(double t, int derivative = 0) const;
 
   // Derivative `derivative` of segment k at local parameter u in [0, 1], with respect to t.
+  // Every public evaluator throws for a derivative other than 0, 1 or 2, quoting it.
   Point evaluate_segment(std::size_t k, double u, int derivative = 0) const;
 
   // Bulk evaluation: out receives count rows of dimension() doubles. Sorted (or locally
@@ -91,7 +98,9 @@ class PiecewiseCubic {
   std::vector<std::array<Point, 4>> to_bezier() const;
 
  private:
-  // evaluate() with a segment hint that is read and updated: consecutive nearby parameters
+  // evaluate_segment() for a derivative already checked (0, 1 or 2).
+  Point segment_point(std::size_t k, double u, int derivative) const;
+  // evaluate() for a checked derivative, with a segment hint that is read and updated: consecutive nearby parameters
   // find their segment in O(1) instead of a binary search.
   Point evaluate_hinted(double t, int derivative, std::size_t& hint) const;
   std::size_t find_segment_from(double t, std::size_t hint) const;

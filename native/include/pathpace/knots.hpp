@@ -21,9 +21,15 @@ std::vector<double> checked_times(const std::vector<double>& times, std::size_t 
 // Uniform knots 0, 1, ..., segments: the default parametrization of every builder without times.
 std::vector<double> uniform_knots(std::size_t segments);
 
-// Either of the above: explicit times when given, else the alpha parametrization.
+// alpha when neither times nor alpha are given: centripetal (no cusps or self-intersections
+// within a segment, Yuksel, Schaefer & Keyser 2011).
+inline constexpr double kDefaultAlpha = 0.5;
+
+// Either of the above: explicit times when given, else the alpha parametrization (kDefaultAlpha
+// when alpha is not given). alpha and times together throw: times fix the knots, so an alpha
+// would be silently ignored.
 std::vector<double> resolve_knots(const std::vector<Point>& points, const std::optional<std::vector<double>>& times,
-                                  double alpha, bool closed);
+                                  std::optional<double> alpha, bool closed);
 
 // The neighbours of key i among point_count keys and their knot times, for the three-point
 // tangent rules (Catmull-Rom, Kochanek-Bartels). Open curves: interior keys, i - 1 and i + 1.

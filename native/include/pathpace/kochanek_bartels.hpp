@@ -39,7 +39,9 @@ struct KochanekBartelsOptions {
   std::vector<double> tension{0.0};
   std::vector<double> continuity{0.0};
   std::vector<double> bias{0.0};
-  double alpha = 0.5;   // knot exponent when no times are given: 0 uniform, 0.5 centripetal, 1 chordal
+  // Knot exponent when no times are given (0 uniform, 0.5 centripetal, 1 chordal); not given:
+  // kDefaultAlpha (0.5). Given together with times it throws.
+  std::optional<double> alpha;
   bool closed = false;  // cyclic curve through all points and back to the first
 };
 

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "pathpace/cubic.hpp"
+#include "pathpace/names.hpp"
 
 namespace pathpace {
 
@@ -33,6 +34,10 @@ enum class MonotoneMethod {
   Steffen,  // tangents at most twice the smaller adjacent slope: tighter, a little flatter at keys
   Pchip,    // Fritsch-Butland harmonic mean: identical to scipy's PchipInterpolator
 };
+
+// The option names, in this order everywhere (exported to Python as option_names["monotone_method"]).
+inline constexpr Named<MonotoneMethod> kMonotoneMethodNames[] = {{MonotoneMethod::Steffen, "steffen"},
+                                                                {MonotoneMethod::Pchip, "pchip"}};
 
 // Parses "steffen" / "pchip"; throws naming the unknown value.
 MonotoneMethod parse_monotone_method(const std::string& name);

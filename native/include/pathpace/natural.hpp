@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "pathpace/cubic.hpp"
+#include "pathpace/names.hpp"
 
 namespace pathpace {
 
@@ -26,14 +27,18 @@ enum class EndCondition {
   NotAKnot,  // third derivative continuous at the second and second-to-last knots
 };
 
+// The option names, in this order everywhere (exported to Python as option_names["end_condition"]).
+inline constexpr Named<EndCondition> kEndConditionNames[] = {
+    {EndCondition::Natural, "natural"}, {EndCondition::Clamped, "clamped"}, {EndCondition::NotAKnot, "not_a_knot"}};
+
 // Parses "natural" / "clamped" / "not_a_knot"; throws naming the unknown value.
 EndCondition parse_end_condition(const std::string& name);
 
 struct NaturalCubicOptions {
   EndCondition end = EndCondition::Natural;
-  std::optional<Point> start_tangent;  // required for Clamped (dP/dt at the first knot)
-  std::optional<Point> end_tangent;    // required for Clamped (dP/dt at the last knot)
-  bool closed = false;
+  std::optional<Point> start_tangent;  // required for Clamped (dP/dt at the first knot); else it throws
+  std::optional<Point> end_tangent;    // required for Clamped (dP/dt at the last knot); else it throws
+  bool closed = false;                 // periodic; with Clamped it throws (a closed spline has no ends)
 };
 
 // Knots: explicit times, or uniform 0, 1, ..., n (closed: one more) when none are given.

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "pathpace/cubic.hpp"
+#include "pathpace/names.hpp"
 
 namespace pathpace {
 
@@ -32,6 +33,12 @@ enum class EaseShape {
   Cubic,      // r = 3 sigma^2 - 2 sigma^3 (smoothstep): acceleration continuous, zero at both ramp ends
   Quintic,    // r = 6 sigma^5 - 15 sigma^4 + 10 sigma^3: acceleration and jerk zero at both ramp ends
 };
+
+// The option names, in this order everywhere (exported to Python as option_names["ease_shape"]).
+inline constexpr Named<EaseShape> kEaseShapeNames[] = {{EaseShape::Sine, "sine"},
+                                                      {EaseShape::Parabolic, "parabolic"},
+                                                      {EaseShape::Cubic, "cubic"},
+                                                      {EaseShape::Quintic, "quintic"}};
 
 EaseShape parse_ease_shape(const std::string& name);
 const char* ease_shape_name(EaseShape shape);
