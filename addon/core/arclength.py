@@ -171,8 +171,6 @@ class ArcLengthTable(_ArcLengthQueries):
 
     def __init__(self, curve, samples):
         samples = _count(samples)
-        if samples < 1:
-            raise ValueError(f"an arc-length table needs samples >= 1 parameter steps, got {samples}")
         self._curve = curve
         self._impl = _native.ArcLengthTable(_native_curve(curve), samples)
         self._scalar_points = _scalar_points(curve)

@@ -22,21 +22,29 @@ import numpy as np
 
 from .. import _native
 
-__all__ = ["Curve", "CatmullRom", "NaturalCubic", "Hermite", "KochanekBartels", "Bezier", "BSpline", "MonotoneCubic",
+__all__ = ["EXTRAPOLATIONS", "END_CONDITIONS", "MONOTONE_METHODS", "Curve", "CatmullRom", "NaturalCubic", "Hermite", "KochanekBartels", "Bezier", "BSpline", "MonotoneCubic",
            "bezier_point"]
 
-_EXTRAPOLATIONS = ("clamp", "linear", "cyclic")
+#: Names of :attr:`Curve.extrapolation`, :class:`NaturalCubic` ``end`` and :class:`MonotoneCubic`
+#: ``method``, in the native tables' order.
+EXTRAPOLATIONS = _native.option_names["extrapolation"]
+END_CONDITIONS = _native.option_names["end_condition"]
+MONOTONE_METHODS = _native.option_names["monotone_method"]
 
 
 def _as_points(points, name="points"):
+    """float64 points for the native call (which checks the shape, naming ``name``) and whether they are 1-D."""
     array = np.ascontiguousarray(points, dtype=np.float64)
-    if array.ndim not in (1, 2):
-        raise ValueError(f"{name} must have shape (N,) or (N, D) with D in 1..4, got {array.shape}")
     return array, array.ndim == 1
 
 
 def _as_times(times):
     return None if times is None else np.ascontiguousarray(times, dtype=np.float64)
+
+
+def _as_alpha(alpha):
+    """None (not given: 0.5 without times) or a float; the native call rejects alpha with times."""
+    return None if alpha is None else float(alpha)
 
 
 def _as_per_key(value):
@@ -109,8 +117,6 @@ class Curve:
 
     @extrapolation.setter
     def extrapolation(self, mode):
-        if mode not in _EXTRAPOLATIONS:
-            raise ValueError(f"extrapolation must be one of {_EXTRAPOLATIONS}, got {mode!r}")
         self._cubic.extrapolation = mode
 
     def to_bezier(self):
@@ -138,16 +144,17 @@ class CatmullRom(Curve):
     ``times``: knot times, shape (N,) (closed: (N + 1,), the last being when the curve is back at
     the first point), e.g. key frames. Without them the knots follow ``alpha`` (Barry-Goldman):
     0 uniform (the classic matrix form), 0.5 centripetal (no cusps or self-intersections within a
-    segment), 1 chordal. ``tension`` scales the tangents by (1 - tension) (Cardinal spline).
-    Open ends have zero second derivative. Raises ValueError for fewer than 2 points (3 closed),
+    segment), 1 chordal; not given (None): 0.5. Giving ``alpha`` together with ``times`` raises
+    ValueError (the times fix the knots). ``tension`` scales the tangents by (1 - tension) (Cardinal spline).
+    Open ends have zero second derivative. Raises ValueError for fewer than 2 points (3 closed), alpha with times,
     NaN/Inf, times not strictly increasing, or repeated consecutive points when alpha > 0.
     """
 
     __slots__ = ()
 
-    def __init__(self, points, times=None, *, alpha=0.5, tension=0.0, closed=False, extrapolation=None):
+    def __init__(self, points, times=None, *, alpha=None, tension=0.0, closed=False, extrapolation=None):
         array, scalar = _as_points(points)
-        cubic = _native.catmull_rom(array, _as_times(times), alpha=float(alpha), tension=float(tension), closed=bool(closed))
+        cubic = _native.catmull_rom(array, _as_times(times), alpha=_as_alpha(alpha), tension=float(tension), closed=bool(closed))
         super().__init__(cubic, scalar, extrapolation)
 
 
@@ -157,6 +164,7 @@ class NaturalCubic(Curve):
     ``end``: ``"natural"`` (second derivative zero at both ends), ``"clamped"`` (first
     derivatives ``start_tangent`` / ``end_tangent``, in units per unit of t) or ``"not_a_knot"``.
     ``closed=True`` makes a periodic spline (C2 across the seam). Knots: ``times`` or 0..N-1.
+    Tangents without ``end="clamped"``, and ``end="clamped"`` with ``closed=True``, raise ValueError.
     """
 
     __slots__ = ()
@@ -209,12 +217,12 @@ class KochanekBartels(Curve):
 
     __slots__ = ()
 
-    def __init__(self, points, times=None, *, tension=0.0, continuity=0.0, bias=0.0, alpha=0.5, closed=False,
+    def __init__(self, points, times=None, *, tension=0.0, continuity=0.0, bias=0.0, alpha=None, closed=False,
                  extrapolation=None):
         array, scalar = _as_points(points)
         cubic = _native.kochanek_bartels(array, _as_times(times), tension=_as_per_key(tension),
                                          continuity=_as_per_key(continuity), bias=_as_per_key(bias),
-                                         alpha=float(alpha), closed=bool(closed))
+                                         alpha=_as_alpha(alpha), closed=bool(closed))
         super().__init__(cubic, scalar, extrapolation)
 
 

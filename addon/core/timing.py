@@ -28,18 +28,15 @@ __all__ = ["Timing", "EASE_SHAPES"]
 #: Speed-ramp shapes of :meth:`Timing.ease`, r(σ) for σ from rest (0) to cruise (1):
 #: ``"sine"`` sin(πσ/2) (Parent's sine ease), ``"parabolic"`` σ (constant acceleration),
 #: ``"cubic"`` 3σ²−2σ³ (acceleration continuous), ``"quintic"`` 6σ⁵−15σ⁴+10σ³ (jerk too).
-EASE_SHAPES = ("sine", "parabolic", "cubic", "quintic")
+EASE_SHAPES = _native.option_names["ease_shape"]
 
 
 def _result(array):
     return float(array) if array.ndim == 0 else array
 
 
-def _keys(values, name):
-    array = np.ascontiguousarray(values, dtype=np.float64)
-    if array.ndim != 1:
-        raise ValueError(f"{name} must have shape (K,), got {array.shape}")
-    return array
+def _keys(values):
+    return np.ascontiguousarray(values, dtype=np.float64)
 
 
 class Timing:
@@ -79,8 +76,6 @@ class Timing:
         start) / 3`` (a third of the span per ramp); when only one is given, the other's default
         is moved to meet it if it would otherwise cross it.
         """
-        if shape not in EASE_SHAPES:
-            raise ValueError(f"shape must be one of {EASE_SHAPES}, got {shape!r}")
         return cls(_native.Timing.ease(float(start), float(end),
                                        accel_end=None if accel_end is None else float(accel_end),
                                        decel_start=None if decel_start is None else float(decel_start),
@@ -96,7 +91,7 @@ class Timing:
         path; equal neighbours hold the object still). Interpolated with Steffen's monotone
         cubic (1990): never overshoots, so the object never runs backwards; C1.
         """
-        return cls(_native.Timing.from_keys(_keys(frames, "frames"), _keys(fractions, "fractions")))
+        return cls(_native.Timing.from_keys(_keys(frames), _keys(fractions)))
 
     @classmethod
     def from_speed(cls, frames, speeds):
@@ -107,7 +102,7 @@ class Timing:
         keys and never goes negative), integrated exactly and scaled so the fraction runs from 0
         at ``frames[0]`` to 1 at ``frames[-1]``. Two keys give a linear speed ramp.
         """
-        return cls(_native.Timing.from_speed(_keys(frames, "frames"), _keys(speeds, "speeds")))
+        return cls(_native.Timing.from_speed(_keys(frames), _keys(speeds)))
 
     # ---- evaluation ---------------------------------------------------------------------------
 

@@ -73,7 +73,8 @@ SPECS = [
     Spec("kochanek_bartels", lambda p, t, c: KochanekBartels(p, t, tension=0.2, bias=-0.3, closed=c)),
     Spec("kochanek_bartels_corners",
          lambda p, t, c: KochanekBartels(p, t, tension=_per_key(p, 0.1, 1.0), continuity=0.3 + _per_key(p, 0.2, 0.0),
-                                         bias=_per_key(p, 0.4, 2.0), alpha=1.0, closed=c),
+                                         bias=_per_key(p, 0.4, 2.0),
+                                         alpha=1.0 if t is None else None, closed=c),
          continuity=0),
     Spec("bezier", lambda p, t, c: Bezier(handles_for(p, t, c), t, closed=c), continuity=0),
     Spec("bspline", lambda p, t, c: BSpline(p, closed=c), interpolates=False, continuity=2, uses_times=False),
@@ -244,9 +245,9 @@ def test_one_dimensional_points_give_scalar_values(cls, args):
 def test_kochanek_bartels_zero_tcb_is_catmull_rom(alpha, closed):
     points = RNG.normal(size=(9, 3))
     times = uneven_times(10 if closed else 9)
-    for t in (None, times):
-        ours = KochanekBartels(points, t, alpha=alpha, closed=closed)
-        reference = CatmullRom(points, t, alpha=alpha, closed=closed)
+    for t, a in ((None, alpha), (times, None)):  # alpha sets the knots only without times
+        ours = KochanekBartels(points, t, alpha=a, closed=closed)
+        reference = CatmullRom(points, t, alpha=a, closed=closed)
         np.testing.assert_allclose(ours.knots, reference.knots, rtol=0, atol=EXACT)
         np.testing.assert_allclose(ours.coefficients(), reference.coefficients(), rtol=0, atol=EXACT)
 
@@ -456,3 +457,34 @@ def test_module_surface():
         assert getattr(splines, name).__doc__, name
     for cls in (Hermite, KochanekBartels, Bezier, BSpline, MonotoneCubic):
         assert issubclass(cls, splines.Curve)
+
+
+# ---- options that would be ignored, option names -----------------------------------------------
+
+@pytest.mark.parametrize("build, message", [
+    (lambda: CatmullRom([[0, 0], [1, 0], [2, 1]], [0, 1, 3], alpha=0.5), r"got alpha = 0.5 together with times"),
+    (lambda: KochanekBartels([[0, 0], [1, 0], [2, 1]], [0, 1, 3], alpha=1.0), r"got alpha = 1 together with times"),
+    (lambda: NaturalCubic([[0, 0], [1, 0], [2, 1]], start_tangent=[1, 2]),
+     r"start_tangent applies to end='clamped' only, got start_tangent = \(1, 2\) with end='natural'"),
+    (lambda: NaturalCubic([0, 1, 3], end="clamped", start_tangent=1, end_tangent=1, closed=True),
+     r"end='clamped' needs the ends of an open spline"),
+])
+def test_options_that_would_be_ignored_raise(build, message):
+    with pytest.raises(ValueError, match=message):
+        build()
+
+
+def test_option_names_come_from_the_native_tables():
+    from pathpace import _native
+    from pathpace.core import splines
+
+    assert _native.option_names["end_condition"] == ("natural", "clamped", "not_a_knot")
+    assert splines.EXTRAPOLATIONS == ("clamp", "linear", "cyclic") == _native.option_names["extrapolation"]
+    for method in splines.MONOTONE_METHODS:
+        MonotoneCubic([0.0, 1.0, 3.0], [0.0, 1.0, 2.0], method=method)
+    for mode in splines.EXTRAPOLATIONS:
+        curve = CatmullRom([[0.0, 0.0], [1.0, 2.0]])
+        curve.extrapolation = mode
+        assert curve.extrapolation == mode
+    with pytest.raises(ValueError, match=r"unknown extrapolation 'wrap' \(expected 'clamp', 'linear' or 'cyclic'\)"):
+        CatmullRom([[0.0, 0.0], [1.0, 2.0]]).extrapolation = "wrap"
