@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "pathpace/cubic.hpp"
+#include "pathpace/names.hpp"
 
 namespace pathpace {
 
@@ -32,6 +33,12 @@ enum class EaseShape {
   Cubic,      // r = 3 sigma^2 - 2 sigma^3 (smoothstep): acceleration continuous, zero at both ramp ends
   Quintic,    // r = 6 sigma^5 - 15 sigma^4 + 10 sigma^3: acceleration and jerk zero at both ramp ends
 };
+
+// The option names, in this order everywhere (exported to Python as option_names["ease_shape"]).
+inline constexpr Named<EaseShape> kEaseShapeNames[] = {{EaseShape::Sine, "sine"},
+                                                      {EaseShape::Parabolic, "parabolic"},
+                                                      {EaseShape::Cubic, "cubic"},
+                                                      {EaseShape::Quintic, "quintic"}};
 
 EaseShape parse_ease_shape(const std::string& name);
 const char* ease_shape_name(EaseShape shape);
@@ -85,11 +92,6 @@ class Timing {
   // Key data (Kind::Keys: fractions; Kind::Speed: relative speeds as given).
   const std::vector<double>& key_frames() const { return key_frames_; }
   const std::vector<double>& key_values() const { return key_values_; }
-
-  // Steffen's monotone slopes (dy/dx) at keys (x strictly increasing, y any): between two keys
-  // the Hermite cubic is monotone and stays within their values; extrema fall on keys only.
-  // A member so it cannot collide with the spline builders' own monotone code.
-  static std::vector<double> steffen_slopes(const std::vector<double>& x, const std::vector<double>& y);
 
  private:
   Timing(Kind kind, double start, double end) : kind_(kind), start_(start), end_(end) {}
