@@ -6,6 +6,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "pathpace/errors.hpp"
+#include "pathpace/quaternion.hpp"
 
 namespace pathpace {
 
@@ -57,11 +58,8 @@ std::vector<glm::dvec3> quaternions_to_euler(const std::vector<glm::dquat>& quat
   std::vector<glm::dvec3> result(quaternions.size());
   glm::dvec3 previous(reference[i], reference[j], reference[k]);  // in the order's axis sequence
   for (std::size_t n = 0; n < quaternions.size(); ++n) {
-    const glm::dquat& q = quaternions[n];
-    const double norm = glm::length(q);
-    if (!(norm > 0.0) || !std::isfinite(norm)) fail("quaternion ", n, " cannot be normalized (norm ", norm, ")");
     // glm matrices are column-major: m[column][row]; R(row, column) below.
-    const glm::dmat3 m = glm::mat3_cast(q / norm);
+    const glm::dmat3 m = quaternion_to_matrix(checked_unit_quaternion(quaternions[n], n, "quaternions"));
     auto R = [&](int row, int column) { return m[column][row]; };
     const glm::dvec3 first(std::atan2(s * R(k, j), R(k, k)),
                            std::atan2(-s * R(k, i), std::sqrt(R(i, i) * R(i, i) + R(j, i) * R(j, i))),

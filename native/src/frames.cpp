@@ -8,7 +8,6 @@
 #include <glm/mat3x3.hpp>
 
 #include "pathpace/errors.hpp"
-#include "pathpace/names.hpp"
 
 namespace pathpace {
 
@@ -22,6 +21,15 @@ Vec3 checked_world_up(const Vec3& world_up) {
   const double length = glm::length(world_up);
   if (!(length > 0.0)) fail("world_up must be a nonzero vector, got (", world_up.x, ", ", world_up.y, ", ", world_up.z, ")");
   return world_up / length;
+}
+
+void require_max_bank(double max_bank) {
+  if (!std::isfinite(max_bank) || max_bank < 0.0 || max_bank > kPi)
+    fail("max_bank must be in [0, pi] radians, got ", max_bank);
+}
+
+void require_smoothing_width(double width) {
+  if (!std::isfinite(width) || width < 0.0) fail("smoothing width must be finite and >= 0, got ", width);
 }
 
 void require_same_count(std::size_t a, std::size_t b, const char* name_a, const char* name_b) {
@@ -69,27 +77,38 @@ double arc_length_estimate(const std::vector<Vec3>& positions, const std::vector
 
 }  // namespace
 
-namespace {
-constexpr Named<FrameMode> kFrameModes[] = {
-    {FrameMode::Tangent, "tangent"}, {FrameMode::MinimalTwist, "minimal_twist"}, {FrameMode::Frenet, "frenet"}};
-}  // namespace
+FrameMode parse_frame_mode(const std::string& name) { return parse_named(name, kFrameModeNames, "frame mode"); }
 
-FrameMode parse_frame_mode(const std::string& name) { return parse_named(name, kFrameModes, "frame mode"); }
+const char* frame_mode_name(FrameMode mode) { return name_of(mode, kFrameModeNames); }
 
-Vec3 parse_local_axis(const std::string& name, const char* what) {
-  if (name == "X") return Vec3(1, 0, 0);
-  if (name == "-X") return Vec3(-1, 0, 0);
-  if (name == "Y") return Vec3(0, 1, 0);
-  if (name == "-Y") return Vec3(0, -1, 0);
-  if (name == "Z") return Vec3(0, 0, 1);
-  if (name == "-Z") return Vec3(0, 0, -1);
-  fail(what, " axis must be one of 'X', '-X', 'Y', '-Y', 'Z', '-Z', got '", name, "'");
+Axis parse_axis(const std::string& name, const char* what) {
+  return parse_named(name, kAxisNames, (std::string(what) + " axis").c_str());
+}
+
+const char* axis_name(Axis axis) { return name_of(axis, kAxisNames); }
+
+Vec3 axis_vector(Axis axis) {
+  switch (axis) {
+    case Axis::X: return Vec3(1, 0, 0);
+    case Axis::NegativeX: return Vec3(-1, 0, 0);
+    case Axis::Y: return Vec3(0, 1, 0);
+    case Axis::NegativeY: return Vec3(0, -1, 0);
+    case Axis::Z: return Vec3(0, 0, 1);
+    case Axis::NegativeZ: return Vec3(0, 0, -1);
+  }
+  return Vec3(0, 1, 0);  // unreachable for a valid enum
+}
+
+Vec3 parse_local_axis(const std::string& name, const char* what) { return axis_vector(parse_axis(name, what)); }
+
+void require_distinct_axes(Axis forward, Axis up) {
+  if (glm::dot(axis_vector(forward), axis_vector(up)) != 0.0)
+    fail("forward and up must be different axes, got forward = '", axis_name(forward), "' and up = '", axis_name(up),
+         "'");
 }
 
 void require_distinct_axes(const std::string& forward, const std::string& up) {
-  const Vec3 f = parse_local_axis(forward, "forward"), u = parse_local_axis(up, "up");
-  if (glm::dot(f, u) != 0.0)
-    fail("forward and up must be different axes, got forward = '", forward, "' and up = '", up, "'");
+  require_distinct_axes(parse_axis(forward, "forward"), parse_axis(up, "up"));
 }
 
 std::vector<Vec3> unit_tangents(const std::vector<Vec3>& d1) {
@@ -267,8 +286,7 @@ std::vector<double> bank_angles(const std::vector<Vec3>& d1, const std::vector<V
   require_same_count(d1.size(), d2.size(), "first derivatives", "second derivatives");
   require_same_count(d1.size(), speeds.size(), "first derivatives", "speeds");
   require_finite(bank, "bank");
-  if (!std::isfinite(max_bank) || max_bank < 0.0 || max_bank > kPi)
-    fail("max_bank must be in [0, pi] radians, got ", max_bank);
+  require_max_bank(max_bank);
   const Vec3 w = checked_world_up(world_up);
   std::vector<double> angles(d1.size(), 0.0);
   for (std::size_t i = 0; i < d1.size(); ++i) {
@@ -284,7 +302,7 @@ std::vector<double> bank_angles(const std::vector<Vec3>& d1, const std::vector<V
 
 std::vector<double> smooth_samples(const std::vector<double>& t, const std::vector<double>& values, double width) {
   require_same_count(t.size(), values.size(), "parameters", "values");
-  if (!std::isfinite(width) || width < 0.0) fail("smoothing width must be finite and >= 0, got ", width);
+  require_smoothing_width(width);
   const std::size_t m = t.size();
   for (std::size_t i = 0; i < m; ++i) {
     if (!std::isfinite(t[i])) fail("parameters[", i, "] must be finite, got ", t[i]);
@@ -342,6 +360,109 @@ std::vector<Quat> frame_orientations(const FrameVectors& frames, const std::vect
   if (!q.empty() && q[0].w < 0.0) q[0] = -q[0];
   make_sign_continuous(q);
   return q;
+}
+
+namespace {
+
+// Every option checked once, before any sampling.
+void check_options(const PathFrameOptions& options, const PiecewiseCubic& curve) {
+  require_distinct_axes(options.forward, options.up);
+  checked_world_up(options.world_up);
+  require_finite(options.bank, "bank");
+  require_max_bank(options.max_bank);
+  require_smoothing_width(options.bank_smoothing);
+  if (options.minimal_twist_steps < 1)
+    fail("minimal-twist grid needs at least 1 step per segment, got ", options.minimal_twist_steps);
+  if (curve.dimension() != 3) fail("path_frames needs a 3-D curve, got a curve of dimension ", curve.dimension());
+}
+
+std::vector<Vec3> curve_samples(const PiecewiseCubic& curve, const std::vector<double>& t, int derivative) {
+  std::vector<double> flat(3 * t.size());
+  curve.evaluate_many(t.data(), t.size(), derivative, flat.data());
+  std::vector<Vec3> out(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) out[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+  return out;
+}
+
+// The grid t_k + (j / steps) h_k, j = 0..steps-1 per segment, then t_S.
+std::vector<double> minimal_twist_grid(const PiecewiseCubic& curve, int steps) {
+  const std::vector<double>& knots = curve.knots();
+  std::vector<double> grid;
+  grid.reserve((knots.size() - 1) * static_cast<std::size_t>(steps) + 1);
+  for (std::size_t k = 0; k + 1 < knots.size(); ++k) {
+    const double h = knots[k + 1] - knots[k];
+    for (int j = 0; j < steps; ++j) grid.push_back(knots[k] + h * (static_cast<double>(j) / steps));
+  }
+  grid.push_back(knots.back());
+  return grid;
+}
+
+FrameVectors minimal_twist_at(const PiecewiseCubic& curve, std::vector<double> u, const Vec3& world_up, int steps) {
+  const std::vector<double> grid = minimal_twist_grid(curve, steps);
+  const double g0 = grid.front(), period = grid.back() - grid.front();
+  if (curve.closed())  // the frame of a closed curve is periodic: u mod the period, in [g0, g0 + period)
+    for (double& x : u) {
+      if (!std::isfinite(x)) fail("curve parameter must be finite for a closed curve's frames, got ", x);
+      const double r = std::fmod(x - g0, period);
+      x = g0 + (r < 0.0 ? r + period : r);
+    }
+  const std::vector<Vec3> grid_positions = curve_samples(curve, grid, 0);
+  double twist = 0.0;
+  const FrameVectors grid_frames =
+      minimal_twist_frames(grid_positions, curve_samples(curve, grid, 1), world_up, curve.closed(), &twist);
+  // The grid point at or below each u (clamped into the grid).
+  std::vector<std::size_t> below(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    const auto it = std::upper_bound(grid.begin(), grid.end(), u[i]);
+    below[i] = it == grid.begin() ? 0 : static_cast<std::size_t>(it - grid.begin()) - 1;
+  }
+  return transport_frames(grid_positions, grid_frames, below, curve_samples(curve, u, 0), curve_samples(curve, u, 1),
+                          twist);
+}
+
+// Steps 2-4 of path_frames, from the curve parameters u and the speeds used for the bank;
+// `axis` is what the bank smoothing works over (t for a curve, frames for a motion path).
+std::vector<Quat> frames_from_samples(const PiecewiseCubic& curve, const std::vector<double>& u,
+                                      const std::vector<double>& speeds, const std::vector<double>& axis,
+                                      const std::vector<Vec3>& d1, const std::vector<Vec3>& d2,
+                                      const PathFrameOptions& options) {
+  FrameVectors frames;
+  if (options.mode == FrameMode::MinimalTwist)
+    frames = minimal_twist_at(curve, u, options.world_up, options.minimal_twist_steps);
+  else  // positions are read by minimal_twist only; d1 stands in for them
+    frames = path_frame_vectors(options.mode, d1, d1, d2, options.world_up, false);
+  std::vector<double> roll = bank_angles(d1, d2, speeds, options.world_up, options.bank, options.max_bank);
+  if (options.bank_smoothing != 0.0) roll = smooth_samples(axis, roll, options.bank_smoothing);
+  return frame_orientations(frames, roll, axis_vector(options.forward), axis_vector(options.up));
+}
+
+}  // namespace
+
+std::vector<Quat> path_frames(const PiecewiseCubic& curve, const std::vector<double>& t,
+                              const PathFrameOptions& options) {
+  check_options(options, curve);
+  if (t.empty()) return {};
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (std::isnan(t[i])) fail("curve parameters[", i, "] must not be NaN");
+  const std::vector<Vec3> d1 = curve_samples(curve, t, 1), d2 = curve_samples(curve, t, 2);
+  std::vector<double> speeds(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) speeds[i] = glm::length(d1[i]);
+  return frames_from_samples(curve, t, speeds, t, d1, d2, options);
+}
+
+std::vector<Quat> path_frames(const MotionPath& path, const std::vector<double>& frames,
+                              const PathFrameOptions& options) {
+  const PiecewiseCubic& curve = path.curve();
+  check_options(options, curve);
+  if (frames.empty()) return {};
+  std::vector<double> u(frames.size()), speeds(frames.size());
+  ArcLengthHint hint;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const MotionSample s = path.sample(frames[i], hint);
+    u[i] = s.parameter;
+    speeds[i] = glm::length(s.velocity);
+  }
+  return frames_from_samples(curve, u, speeds, frames, curve_samples(curve, u, 1), curve_samples(curve, u, 2), options);
 }
 
 }  // namespace pathpace

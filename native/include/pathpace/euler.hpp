@@ -23,8 +23,9 @@ namespace pathpace {
 // Axis indices of an order name ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"); throws otherwise.
 glm::ivec3 parse_euler_order(const std::string& order);
 
-// Euler angles (radians) of each quaternion, continuous from sample to sample; the first sample
-// is made continuous with `reference` (e.g. the object's current rotation_euler).
+// Euler angles (radians) of each quaternion (normalized first by checked_unit_quaternion, which
+// throws naming quaternions[n] for NaN or zero norm), continuous from sample to sample; the
+// first sample is made continuous with `reference` (e.g. the object's current rotation_euler).
 std::vector<glm::dvec3> quaternions_to_euler(const std::vector<glm::dquat>& quaternions, const std::string& order,
                                              const glm::dvec3& reference = glm::dvec3(0.0));
 

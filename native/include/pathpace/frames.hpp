@@ -1,6 +1,7 @@
 // Frames along a path: orientations for an object that follows a curve.
 //
-// Everything here works on SAMPLES (positions x_i, first derivatives x'_i, second derivatives
+// path_frames (at the end) is the whole algorithm from a curve or a motion path to quaternions;
+// the functions before it work on SAMPLES (positions x_i, first derivatives x'_i, second derivatives
 // x''_i of any 3-D curve, in sample order), so it knows nothing about splines, arc length or
 // timing. A frame is two orthonormal world vectors per sample: `forward` (the unit tangent) and
 // `up`; frame_orientations turns them into quaternions mapping the object's local forward / up
@@ -38,7 +39,10 @@
 #include <string>
 #include <vector>
 
-#include "pathpace/rotation.hpp"
+#include "pathpace/cubic.hpp"
+#include "pathpace/motion_path.hpp"
+#include "pathpace/names.hpp"
+#include "pathpace/quaternion.hpp"
 
 namespace pathpace {
 
@@ -56,16 +60,39 @@ constexpr double kStraightSine = 1e-9;
 // A closed minimal-twist run must end where it started within this fraction of its extent.
 constexpr double kClosedSampleTolerance = 1e-9;
 
+// Minimal-twist frames are transported along a fixed grid of this many steps per curve segment
+// and from there one step to each requested parameter, so a frame depends only on its own
+// parameter, not on which others were asked for. The double reflection's error is O(h^4) in the
+// step (Wang et al. 2008): against a 16 times finer grid, 64 steps per segment leave ~1e-6 rad
+// on tight random Catmull-Rom curves, 256 steps ~1e-8 (at ~256 curve evaluations per segment).
+inline constexpr int kMinimalTwistStepsPerSegment = 256;
+
 enum class FrameMode { Tangent, MinimalTwist, Frenet };
+
+inline constexpr Named<FrameMode> kFrameModeNames[] = {
+    {FrameMode::Tangent, "tangent"}, {FrameMode::MinimalTwist, "minimal_twist"}, {FrameMode::Frenet, "frenet"}};
 
 // Parses "tangent" / "minimal_twist" / "frenet"; throws naming the value.
 FrameMode parse_frame_mode(const std::string& name);
+const char* frame_mode_name(FrameMode mode);
 
-// The object's local axis named "X", "-X", "Y", "-Y", "Z" or "-Z" (as in Blender's Follow Path)
-// as a unit vector; throws naming `what` and the value.
+// The object's local axes, named as in Blender's Follow Path.
+enum class Axis { X, NegativeX, Y, NegativeY, Z, NegativeZ };
+
+inline constexpr Named<Axis> kAxisNames[] = {{Axis::X, "X"}, {Axis::NegativeX, "-X"}, {Axis::Y, "Y"},
+                                             {Axis::NegativeY, "-Y"}, {Axis::Z, "Z"}, {Axis::NegativeZ, "-Z"}};
+
+// Parses an axis name; throws "unknown <what> axis 'W' (expected 'X', '-X', ...)".
+Axis parse_axis(const std::string& name, const char* what);
+const char* axis_name(Axis axis);
+// The axis as a unit vector.
+Vec3 axis_vector(Axis axis);
+
+// The local axis named `name` as a unit vector (parse_axis, then axis_vector).
 Vec3 parse_local_axis(const std::string& name, const char* what);
 
 // Forward and up must lie on different axes ("Y" with "-Y" is rejected too).
+void require_distinct_axes(Axis forward, Axis up);
 void require_distinct_axes(const std::string& forward, const std::string& up);
 
 struct FrameVectors {
@@ -126,5 +153,38 @@ std::vector<double> smooth_samples(const std::vector<double>& t, const std::vect
 // its predecessor.
 std::vector<Quat> frame_orientations(const FrameVectors& frames, const std::vector<double>& roll,
                                      const Vec3& forward_axis, const Vec3& up_axis);
+
+// Everything path_frames needs besides the path and where to sample it.
+struct PathFrameOptions {
+  FrameMode mode = FrameMode::Tangent;
+  Axis forward = Axis::Y;  // the local axis put on the unit tangent
+  Axis up = Axis::Z;       // the local axis put on the frame's up vector (another axis)
+  Vec3 world_up{0.0, 0.0, 1.0};
+  double bank = 0.0;                            // see bank_angles
+  double max_bank = 0.78539816339744830962;     // 45 degrees
+  double bank_smoothing = 0.0;                  // window width in units of the samples (smooth_samples)
+  int minimal_twist_steps = kMinimalTwistStepsPerSegment;  // grid steps per segment, >= 1
+};
+
+// Orientations (w, x, y, z) for an object following a 3-D curve, at curve parameters t (any
+// order; a closed curve's minimal-twist frame is periodic), end to end:
+//   1. d1, d2 of the curve at t;
+//   2. frame vectors: tangent / frenet from the samples; minimal_twist from rotation-minimizing
+//      frames along the grid t_k + (j / steps) h_k (j = 0..steps-1, and t_S), started from the
+//      tangent-mode frame at t_0 (closed: the leftover twist spread by arc length), then ONE
+//      double-reflection step from the grid point at or below each t (turned by the closing twist
+//      rate times that step's length), so a frame depends only on its own parameter;
+//   3. bank_angles with the speed |d1| (per unit t), smoothed over t by smooth_samples when
+//      bank_smoothing != 0 (t must then be non-decreasing);
+//   4. frame_orientations: signs continuous along t, the first with w >= 0.
+// Every option is validated before the curve is sampled; throws for a curve that is not 3-D.
+std::vector<Quat> path_frames(const PiecewiseCubic& curve, const std::vector<double>& t,
+                              const PathFrameOptions& options);
+
+// The same along a motion path at frames: directions from the curve at the curve parameters
+// t(frame), so a path at rest (an eased start) still faces along the curve; the bank uses the
+// speed in units per frame, and bank smoothing works over frames.
+std::vector<Quat> path_frames(const MotionPath& path, const std::vector<double>& frames,
+                              const PathFrameOptions& options);
 
 }  // namespace pathpace

@@ -1,27 +1,12 @@
 // Quaternion rotations and rotation splines: orientation keys interpolated over time.
 //
-// Convention (the one Blender and GLM use, and PathPace with them):
-//
-//     Rot_q(v) = q v q^-1            (v as the pure quaternion (0, v), q a unit quaternion)
-//     Rot_q(Rot_p(v)) = q (p v p^-1) q^-1 = (qp) v (qp)^-1 = Rot_{qp}(v)
-//
-// so compose(q, p) = q p is "p first, then q", and Rot_q^-1 = Rot_{q*}. The lecture notes write
-// Rot_q(v) = q^-1 v q, for which Rot_q(Rot_p(v)) = Rot_{pq}(v); that is this convention with q
-// replaced by its conjugate q* (= q^-1 for a unit quaternion), so the notes' law is ours read
-// through conjugates: Rot'_q(Rot'_p(v)) = Rot_{q* p*}(v) = Rot_{(pq)*}(v) = Rot'_{pq}(v).
-//
-// Storage: glm::dquat, constructed glm::dquat(w, x, y, z) (GLM stores x, y, z, w in memory;
-// always construct and read through w, x, y, z). Python exchanges (w, x, y, z) arrays.
+// The quaternion operations themselves (convention, exp / log, slerp, conversions, sign
+// continuity) live in quaternion.hpp; this header builds the splines on them.
 //
 // Angular velocity is in the WORLD frame (the space the rotated vectors live in; for a Blender
 // object, its parent space): for a unit q(t),
 //     q' = 1/2 omega q          omega = 2 vec(q' q*)        radians per unit t,
 // and the body-frame angular velocity is q* omega q = 2 vec(q* q').
-//
-// Logarithm and exponential: exp(v) = (cos|v|, sin|v| v/|v|) is the rotation by 2|v| about v;
-// log is its inverse on unit quaternions with w > -1, |log q| in [0, pi/2] when w >= 0.
-// slerp(a, b, u) = a (a* b)^u = a exp(u log(a* b)) (Shoemake 1985, "Animating rotation with
-// quaternion curves", SIGGRAPH).
 #pragma once
 
 #include <cstddef>
@@ -29,17 +14,11 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/quaternion.hpp>
-#include <glm/vec3.hpp>
+#include "pathpace/names.hpp"
+#include "pathpace/quaternion.hpp"
+#include "pathpace/speed_integral.hpp"
 
 namespace pathpace {
-
-using Quat = glm::dquat;
-using Vec3 = glm::dvec3;
-
-// A key quaternion whose norm is below this has no usable direction: normalizing it would
-// amplify roundoff into an arbitrary rotation, so it is rejected instead.
-constexpr double kMinQuaternionNorm = 1e-12;
 
 // Bound on the error of the accumulated rotation angle over one segment (radians): the
 // adaptive Gauss-Legendre integration of |omega| refines panels until their estimates agree
@@ -47,42 +26,8 @@ constexpr double kMinQuaternionNorm = 1e-12;
 constexpr double kAngleTolerance = 1e-11;
 
 // parameter_at_angle stops when the angle at the returned parameter is within this many
-// radians (relative to max(1, angle)) of the requested angle.
+// radians (relative to 1 + total_angle()) of the requested angle.
 constexpr double kAngleSolveTolerance = 1e-13;
-
-// exp(v) = (cos|v|, sin|v| v / |v|): the rotation by the angle 2|v| about the axis v.
-Quat quat_exp(const Vec3& v);
-
-// Inverse of quat_exp for a unit quaternion: atan2(|vec q|, w) vec q / |vec q|. For w < 0 the
-// result has length > pi/2 (the longer way round); the identity and -1 map to zero.
-Vec3 quat_log(const Quat& q);
-
-// Slerp along the arc from a to b as given (no sign change): a exp(u log(a* b)).
-Quat slerp(const Quat& a, const Quat& b, double u);
-
-// Slerp on the shorter arc: b is negated first when a . b < 0, so the rotation angle between
-// the two ends is at most pi.
-Quat slerp_shortest(const Quat& a, const Quat& b, double u);
-
-// Rot_q(v) = q v q^-1 (GLM's q * v); q must be unit.
-Vec3 rotate(const Quat& q, const Vec3& v);
-
-// The rotation "p, then q": Rot_q(Rot_p(v)) = Rot_{compose(q, p)}(v), compose(q, p) = q p.
-Quat compose(const Quat& q, const Quat& p);
-
-// World-frame angular velocity 2 vec(q' q*) of a unit quaternion q with derivative q'.
-Vec3 angular_velocity_from_derivative(const Quat& q, const Quat& dq);
-
-// The rotation angle (radians, in [0, pi]) between two orientations, ignoring quaternion sign.
-double rotation_angle_between(const Quat& a, const Quat& b);
-
-// Normalized copy of a user quaternion; throws naming `name[index]` and the value when a
-// component is NaN/Inf or the norm is below kMinQuaternionNorm.
-Quat checked_unit_quaternion(const Quat& q, std::size_t index, const char* name);
-
-// Flips signs in place so that consecutive quaternions have a non-negative dot product (the
-// same rotations, no jump between neighbours); the first keeps its sign.
-void make_sign_continuous(std::vector<Quat>& quaternions);
 
 enum class RotationMethod {
   Slerp,            // piecewise slerp: C0, constant angular velocity within each segment
@@ -90,6 +35,12 @@ enum class RotationMethod {
   CatmullRom,       // Hermite -> Bezier control quaternions, De Casteljau of slerps: C1
   KochanekBartels,  // the same with tension / continuity / bias tangents (C1 when continuity = 0)
 };
+
+// The option names, in the order the UI lists them.
+inline constexpr Named<RotationMethod> kRotationMethodNames[] = {{RotationMethod::Slerp, "slerp"},
+                                                                 {RotationMethod::Squad, "squad"},
+                                                                 {RotationMethod::CatmullRom, "catmull_rom"},
+                                                                 {RotationMethod::KochanekBartels, "kochanek_bartels"}};
 
 // Parses "slerp" / "squad" / "catmull_rom" / "kochanek_bartels"; throws naming the value.
 RotationMethod parse_rotation_method(const std::string& name);
@@ -160,11 +111,15 @@ class RotationSpline {
   // non-decreasing; open splines hold a(t_end) beyond the end; closed ones add total_angle()
   // per period.
   double angle(double t) const;
-  double total_angle() const { return panel_angle_.back(); }
+  // (SpeedIntegral over |omega|, shared with ArcLength; the hinted forms continue from the
+  // previous query, so sorted bulk queries search in O(1).)
+  double angle(double t, SpeedIntegralHint& hint) const;
+  double total_angle() const { return angle_table_.total(); }
   // A parameter t with angle(t) = a. Open splines clamp a to [0, total_angle()]; closed ones
-  // continue periodically. Where the rotation pauses (angle constant over a stretch) the end of
+  // continue periodically. Where the rotation pauses (angle constant over a stretch) the start of
   // the stretch is returned; the orientation is the same over the whole stretch.
   double parameter_at_angle(double a) const;
+  double parameter_at_angle(double a, SpeedIntegralHint& hint) const;
   void angle_many(const double* t, std::size_t count, double* out) const;
   void parameter_at_angle_many(const double* a, std::size_t count, double* out) const;
 
@@ -184,10 +139,10 @@ class RotationSpline {
   Locus locate(double t) const;
   Jet segment_jet(std::size_t k, double u) const;
   double speed(std::size_t k, double u) const;  // |omega| at u of segment k
-  double integrate_speed(std::size_t k, double u0, double u1) const;
-  void add_panels(std::size_t k, double u0, double u1, double whole, int depth);
-  double angle_in_domain(double t) const;
-  double parameter_in_domain(double a) const;
+  struct AngleSpeed {  // the speed integral's integrand: |omega| h_k, per unit u of segment k
+    const RotationSpline* spline;
+    double operator()(std::size_t k, double u) const;
+  };
 
   std::vector<Quat> keys_;
   std::vector<double> knots_;
@@ -195,11 +150,7 @@ class RotationSpline {
   std::vector<Segment> segments_;
   double seam_sign_ = 1.0;  // closed: +1 if the loop ends at q_0, -1 if at -q_0
 
-  // Angle table: the domain cut into panels, each inside one segment (panel_segment_), in order;
-  // panel p spans [panel_t_[p], panel_t_[p + 1]] and starts at accumulated angle panel_angle_[p].
-  std::vector<std::size_t> panel_segment_;
-  std::vector<double> panel_t_;      // t at each panel's start, and t_end
-  std::vector<double> panel_angle_;  // accumulated angle at each panel's start, and the total
+  SpeedIntegral angle_table_;  // accumulated angle over the domain
 };
 
 }  // namespace pathpace
