@@ -46,16 +46,6 @@ ROTATION_METHODS = ("slerp", "squad", "catmull_rom", "kochanek_bartels")
 FRAME_MODES = ("tangent", "minimal_twist", "frenet")
 AXES = ("X", "-X", "Y", "-Y", "Z", "-Z")
 
-# Minimal-twist frames are transported along a fixed grid of curve parameters and from there one
-# step to each requested parameter, so a frame depends only on its parameter, not on which others
-# were asked for.
-# The double reflection's error is O(h^4) in the step (Wang et al. 2008): measured against a
-# 16 times finer grid, 64 steps per segment leave ~1e-6 rad on tight random Catmull-Rom curves,
-# 256 steps ~1e-8 (and cost ~256 curve evaluations per segment, once per call).
-_RMF_STEPS_PER_SEGMENT = 256
-# Curves that expose no knots (duck-typed objects with only evaluate/domain) get this many steps.
-_RMF_STEPS_WITHOUT_KNOTS = 4096
-
 
 def _quaternions(q, name):
     array = np.asarray(q, dtype=np.float64)
@@ -84,7 +74,8 @@ def slerp(q0, q1, t):
 
     ``q0``, ``q1``: (..., 4) (w, x, y, z), normalized first (zero norm or NaN: ValueError);
     ``t``: float or array, 0 at q0 and 1 at q1 (values outside extrapolate along the great
-    circle). The three broadcast together; the result has shape ``broadcast + (4,)``, unit norm.
+    circle; NaN or Inf: ValueError). The three broadcast together; the result has shape
+    ``broadcast + (4,)``, unit norm.
     The angular velocity is constant: the angle between q0 and q1 per unit t.
     """
     a, b = _quaternions(q0, "q0"), _quaternions(q1, "q1")
@@ -122,13 +113,11 @@ def make_sign_continuous(q):
     """Copy of quaternions (..., M, 4) with signs flipped so that consecutive rows along the
     second-to-last axis have a non-negative dot product (the same rotations; quaternion F-curves
     then never jump). The first row keeps its sign."""
-    array = _quaternions(q, "q").copy()
-    if array.ndim < 2 or array.shape[-2] < 2:
-        return array
-    dots = np.einsum("...i,...i->...", array[..., 1:, :], array[..., :-1, :])
-    signs = np.cumprod(np.where(dots < 0.0, -1.0, 1.0), axis=-1)
-    array[..., 1:, :] *= signs[..., None]
-    return array
+    array = _quaternions(q, "q")
+    if array.ndim < 2:
+        return array.copy()
+    runs = np.ascontiguousarray(array.reshape((-1,) + array.shape[-2:]))
+    return _native.sign_continuous(runs).reshape(array.shape)
 
 
 class RotationSpline:
@@ -207,7 +196,7 @@ class RotationSpline:
         """Parameter t at which :meth:`angle` reaches ``angle`` (radians; float or array).
 
         Open splines clamp to [0, total_angle]; closed ones continue periodically. Where the
-        rotation pauses, the end of the pause is returned (the orientation is the same throughout).
+        rotation pauses, the start of the pause is returned (the orientation is the same throughout).
         """
         return _float_or_array(self._native.parameter_at_angle(angle))
 
@@ -285,56 +274,26 @@ class RetimedRotation:
     __call__ = evaluate
 
 
-def _is_motion_path(path):
-    return hasattr(path, "parameter") and hasattr(path, "curve")
-
-
-def _derivatives(curve, u, derivative):
-    out = np.asarray(curve.evaluate(u, derivative), dtype=np.float64)
-    if out.shape != u.shape + (3,):
-        raise ValueError(f"path_frames needs a 3-D curve: evaluate(t, {derivative}) gave shape {out.shape} "
-                         f"for {u.shape[0]} parameters")
-    return np.ascontiguousarray(out)
-
-
-def _rmf_grid(curve):
-    """Curve parameters the minimal-twist frame is transported along (sorted, covering the domain)."""
-    t0, t1 = (float(x) for x in curve.domain)
-    knots = getattr(curve, "knots", None)
-    if knots is None:
-        return np.linspace(t0, t1, _RMF_STEPS_WITHOUT_KNOTS + 1)
-    knots = np.asarray(knots, dtype=np.float64)
-    steps = np.linspace(0.0, 1.0, _RMF_STEPS_PER_SEGMENT, endpoint=False)
-    grid = (knots[:-1, None] + np.diff(knots)[:, None] * steps).reshape(-1)
-    return np.append(grid, knots[-1])
-
-
-def _minimal_twist_vectors(curve, u, world_up):
-    """Minimal-twist frames at curve parameters u: transported along the curve's fixed grid, then
-    one double-reflection step from the grid point at or below each u, so each frame is a
-    function of its own parameter only."""
-    closed = bool(getattr(curve, "closed", False))
-    grid = _rmf_grid(curve)
-    if closed:
-        u = grid[0] + np.mod(u - grid[0], grid[-1] - grid[0])  # the frame of a closed curve is periodic
-    grid_positions = _derivatives(curve, grid, 0)
-    grid_forward, grid_up, twist = _native.minimal_twist_frames(grid_positions, _derivatives(curve, grid, 1), world_up,
-                                                                closed=closed)
-    below = np.clip(np.searchsorted(grid, u, side="right") - 1, 0, grid.size - 1).astype(np.int64)
-    return _native.transport_frames(grid_positions, grid_forward, grid_up, below, _derivatives(curve, u, 0),
-                                    _derivatives(curve, u, 1), twist)
+def _native_path(path):
+    """The native object path_frames takes: a PiecewiseCubic (from a core.splines curve) or a
+    MotionPath (from a core.arclength.MotionPath); raw native objects pass through."""
+    native = getattr(path, "native", path)
+    if not isinstance(native, (_native.PiecewiseCubic, _native.MotionPath)):
+        raise TypeError(f"path must be a pathpace.core.splines curve or a pathpace.core.arclength.MotionPath, "
+                        f"got {type(path).__name__}")
+    return native
 
 
 def path_frames(path, t, *, mode="tangent", forward="Y", up="Z", world_up=(0.0, 0.0, 1.0), bank=0.0,
                 max_bank=math.radians(45.0), bank_smoothing=0.0):
     """Orientations for an object following ``path``: quaternions (w, x, y, z), shape t.shape + (4,).
 
-    ``path``: a 3-D curve (a :class:`pathpace.splines.Curve`, or any object with
-    ``evaluate(t, derivative)`` and ``domain``), then ``t`` are curve parameters; or a motion path
-    (anything with ``curve`` and ``parameter(frames)``, ``velocity(frames)``, like
-    :class:`pathpace.arclength.MotionPath`), then ``t`` are frames. Directions come from the
-    curve's derivatives at the curve parameters, so a path that stands still (an eased start)
-    still faces along the curve.
+    ``path``: a 3-D curve (a :class:`pathpace.core.splines.Curve`, or its native
+    ``PiecewiseCubic``), then ``t`` are curve parameters; or a
+    :class:`pathpace.core.arclength.MotionPath` (or its native object), then ``t`` are frames.
+    Directions come from the curve's derivatives at the curve parameters, so a path that stands
+    still (an eased start) still faces along the curve. One native call does everything
+    (``path_frames`` in native/include/pathpace/frames.hpp).
 
     The local axis ``forward`` ("X", "-X", "Y", "-Y", "Z", "-Z"; default "Y" as in Blender's Follow
     Path) is put exactly on the unit tangent; ``up`` (default "Z", a different axis) is put on:
@@ -363,45 +322,10 @@ def path_frames(path, t, *, mode="tangent", forward="Y", up="Z", world_up=(0.0, 
 
     Consecutive quaternions have non-negative dot products (no sign flips), the first has w >= 0.
     Raises ValueError for unknown modes/axes, equal forward/up axes, a curve that is not 3-D or
-    never moves, and non-finite values.
+    never moves, and non-finite values; TypeError for a path of another type.
     """
-    # Options are checked here, before the path is sampled (the native calls check them again).
-    if mode not in FRAME_MODES:
-        raise ValueError(f"mode must be one of {FRAME_MODES}, got {mode!r}")
-    for name, axis in (("forward", forward), ("up", up)):
-        if axis not in AXES:
-            raise ValueError(f"{name} must be one of {AXES}, got {axis!r}")
-    if forward[-1] == up[-1]:
-        raise ValueError(f"forward and up must be different axes, got forward={forward!r} and up={up!r}")
-    world_up = np.ascontiguousarray(world_up, dtype=np.float64)
-
     t = np.asarray(t, dtype=np.float64)
-    flat = np.ascontiguousarray(t.reshape(-1))
-    if flat.size == 0:
-        return np.empty(t.shape + (4,))
-    if _is_motion_path(path):
-        curve = path.curve
-        u = np.asarray(path.parameter(flat), dtype=np.float64).reshape(-1)
-        speed = np.linalg.norm(np.asarray(path.velocity(flat), dtype=np.float64).reshape(flat.size, -1), axis=-1)
-    else:
-        curve = path
-        u = flat
-        speed = None
-    u = np.ascontiguousarray(u)
-    d1 = _derivatives(curve, u, 1)
-    d2 = _derivatives(curve, u, 2)
-    if speed is None:
-        speed = np.linalg.norm(d1, axis=-1)
-
-    if mode == "minimal_twist":
-        forward_vectors, up_vectors = _minimal_twist_vectors(curve, u, world_up)
-    else:
-        # positions are read by minimal_twist only; d1 stands in for them here
-        forward_vectors, up_vectors = _native.frame_vectors(d1, d1, d2, mode=mode, world_up=world_up)
-
-    angles = _native.bank_angles(d1, d2, np.ascontiguousarray(speed), world_up, float(bank), float(max_bank))
-    if bank_smoothing:
-        angles = _native.smooth_samples(flat, angles, float(bank_smoothing))
-    q = _native.frame_orientations(np.ascontiguousarray(forward_vectors), np.ascontiguousarray(up_vectors), angles,
-                                   forward, up)
+    q = _native.path_frames(_native_path(path), np.ascontiguousarray(t.reshape(-1)), mode=str(mode),
+                            forward=str(forward), up=str(up), world_up=np.ascontiguousarray(world_up, dtype=np.float64),
+                            bank=float(bank), max_bank=float(max_bank), bank_smoothing=float(bank_smoothing))
     return q.reshape(t.shape + (4,))

@@ -43,13 +43,17 @@ void bind_euler(py::module_& m) {
       [](const DoubleArray& angles, const std::string& order) {
         if (angles.ndim() != 2 || angles.shape(1) != 3)
           fail("angles must have shape (M, 3), got ", shape_string(angles));
+        parse_euler_order(order);  // an unknown order fails here, with the GIL held
         const double* d = angles.data();
         const py::ssize_t count = angles.shape(0);
         py::array_t<double> out({count, py::ssize_t{4}});
         double* data = out.mutable_data();
-        for (py::ssize_t n = 0; n < count; ++n) {
-          const glm::dquat q = euler_to_quaternion(glm::dvec3(d[3 * n], d[3 * n + 1], d[3 * n + 2]), order);
-          data[4 * n] = q.w, data[4 * n + 1] = q.x, data[4 * n + 2] = q.y, data[4 * n + 3] = q.z;
+        {
+          py::gil_scoped_release release;
+          for (py::ssize_t n = 0; n < count; ++n) {
+            const glm::dquat q = euler_to_quaternion(glm::dvec3(d[3 * n], d[3 * n + 1], d[3 * n + 2]), order);
+            data[4 * n] = q.w, data[4 * n + 1] = q.x, data[4 * n + 2] = q.y, data[4 * n + 3] = q.z;
+          }
         }
         return out;
       },

@@ -1,11 +1,12 @@
-// Bindings of quaternion rotation, rotation splines and frames along a path. Quaternions cross
+// Bindings of the quaternion toolkit (slerp, rotate, compose, normalisation, sign continuity,
+// matrix and axis-angle conversion, parent space), rotation splines and path frames. Quaternions cross
 // as float64 (w, x, y, z) rows (Blender's order); vectors as float64 (x, y, z) rows.
-#include <cstdint>
-
 #include <pybind11/stl.h>
 
 #include "convert.hpp"
 #include "pathpace/frames.hpp"
+#include "pathpace/motion_path.hpp"
+#include "pathpace/quaternion.hpp"
 #include "pathpace/rotation.hpp"
 
 namespace pathpace::python {
@@ -70,6 +71,53 @@ void require_count(std::size_t a, std::size_t b, const char* name_a, const char*
   if (a != b) fail(name_a, " and ", name_b, " must have the same length, got ", a, " and ", b);
 }
 
+// (N, 3, 3) row-major matrices (m[n][row][column]) <-> GLM's column-major dmat3.
+std::vector<glm::dmat3> matrices_from_array(const DoubleArray& array, const char* name) {
+  if (array.ndim() != 3 || array.shape(1) != 3 || array.shape(2) != 3)
+    fail(name, " must have shape (N, 3, 3), got ", shape_string(array));
+  const double* d = array.data();
+  std::vector<glm::dmat3> m(static_cast<std::size_t>(array.shape(0)));
+  for (std::size_t n = 0; n < m.size(); ++n)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) m[n][c][r] = d[9 * n + 3 * r + c];
+  return m;
+}
+
+py::array_t<double> array_from_matrices(const std::vector<glm::dmat3>& m) {
+  py::array_t<double> out({static_cast<py::ssize_t>(m.size()), py::ssize_t{3}, py::ssize_t{3}});
+  double* d = out.mutable_data();
+  for (std::size_t n = 0; n < m.size(); ++n)
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) d[9 * n + 3 * r + c] = m[n][c][r];
+  return out;
+}
+
+// (4, 4) or (M, 4, 4) row-major affine matrices as GLM's column-major dmat4.
+std::vector<glm::dmat4> matrices4_from_array(const DoubleArray& array, const char* name) {
+  const bool single = array.ndim() == 2;
+  if (!(single || array.ndim() == 3) || array.shape(array.ndim() - 1) != 4 || array.shape(array.ndim() - 2) != 4)
+    fail(name, " must have shape (4, 4) or (M, 4, 4), got ", shape_string(array));
+  const double* d = array.data();
+  std::vector<glm::dmat4> m(single ? 1 : static_cast<std::size_t>(array.shape(0)));
+  for (std::size_t n = 0; n < m.size(); ++n)
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m[n][c][r] = d[16 * n + 4 * r + c];
+  return m;
+}
+
+PathFrameOptions frame_options(const std::string& mode, const std::string& forward, const std::string& up,
+                               const DoubleArray& world_up, double bank, double max_bank, double bank_smoothing) {
+  PathFrameOptions options;
+  options.mode = parse_frame_mode(mode);
+  options.forward = parse_axis(forward, "forward");
+  options.up = parse_axis(up, "up");
+  options.world_up = vec_from_array(world_up, "world_up");
+  options.bank = bank;
+  options.max_bank = max_bank;
+  options.bank_smoothing = bank_smoothing;
+  return options;
+}
+
 }  // namespace
 
 void bind_rotation(py::module_& m) {
@@ -122,6 +170,104 @@ void bind_rotation(py::module_& m) {
       py::arg("q"), py::arg("p"),
       "Row-wise product q p (the rotation p, then q): q, p (N, 4) (w, x, y, z), normalized first. Returns (N, 4).");
 
+  m.def(
+      "normalized",
+      [](const DoubleArray& q) { return array_from_quats(unit_quats_from_array(q, "quaternions")); },
+      py::arg("quaternions"),
+      "Unit copies of quaternions (N, 4) (w, x, y, z); ValueError naming quaternions[i] for NaN/Inf or zero norm.");
+
+  m.def(
+      "sign_continuous",
+      [](const DoubleArray& q, bool normalize) {
+        const bool batched = q.ndim() == 3;
+        if (!(batched || q.ndim() == 2) || q.shape(q.ndim() - 1) != 4)
+          fail("quaternions must have shape (M, 4) or (B, M, 4) (w, x, y, z), got ", shape_string(q));
+        const std::size_t runs = batched ? static_cast<std::size_t>(q.shape(0)) : 1;
+        const std::size_t length = static_cast<std::size_t>(q.shape(q.ndim() - 2));
+        const double* d = q.data();
+        std::vector<Quat> all(runs * length);
+        for (std::size_t i = 0; i < all.size(); ++i) {
+          all[i] = Quat(d[4 * i], d[4 * i + 1], d[4 * i + 2], d[4 * i + 3]);
+          if (normalize) all[i] = checked_unit_quaternion(all[i], i, "quaternions");
+        }
+        for (std::size_t b = 0; b < runs; ++b) make_sign_continuous(all.data() + b * length, length);
+        py::array_t<double> out(std::vector<py::ssize_t>(q.shape(), q.shape() + q.ndim()));
+        double* o = out.mutable_data();
+        for (std::size_t i = 0; i < all.size(); ++i) {
+          o[4 * i] = all[i].w, o[4 * i + 1] = all[i].x, o[4 * i + 2] = all[i].y, o[4 * i + 3] = all[i].z;
+        }
+        return out;
+      },
+      py::arg("quaternions"), py::arg("normalize") = false,
+      "Quaternions (M, 4) or (B, M, 4) with signs flipped so consecutive rows of each run have a non-negative dot "
+      "product (the first keeps its sign); normalize=True normalizes (checked) first.");
+
+  m.def(
+      "quaternions_to_matrices",
+      [](const DoubleArray& q) {
+        const auto r = unit_quats_from_array(q, "quaternions");
+        std::vector<glm::dmat3> out(r.size());
+        for (std::size_t i = 0; i < r.size(); ++i) out[i] = quaternion_to_matrix(r[i]);
+        return array_from_matrices(out);
+      },
+      py::arg("quaternions"),
+      "Rotation matrices (N, 3, 3) (acting on column vectors) of quaternions (N, 4) (w, x, y, z), normalized first.");
+
+  m.def(
+      "matrices_to_quaternions",
+      [](const DoubleArray& matrices) {
+        const auto r = matrices_from_array(matrices, "matrices");
+        std::vector<Quat> out(r.size());
+        for (std::size_t i = 0; i < r.size(); ++i) out[i] = matrix_to_quaternion(r[i]);
+        return array_from_quats(out);
+      },
+      py::arg("matrices"), "Unit quaternions (N, 4) (w, x, y, z), w >= 0, of rotation matrices (N, 3, 3) (Shepperd).");
+
+  m.def(
+      "quaternions_to_axis_angle",
+      [](const DoubleArray& q) {
+        const auto axis_angle = quaternions_to_axis_angle(quats_from_array(q, "quaternions"));
+        py::array_t<double> out({static_cast<py::ssize_t>(axis_angle.size()), py::ssize_t{4}});
+        double* d = out.mutable_data();
+        for (std::size_t i = 0; i < axis_angle.size(); ++i) {
+          d[4 * i] = axis_angle[i].angle;
+          for (int k = 0; k < 3; ++k) d[4 * i + 1 + k] = axis_angle[i].axis[k];
+        }
+        return out;
+      },
+      py::arg("quaternions"),
+      "Blender axis-angle rows (angle, x, y, z) (N, 4) of quaternions (N, 4), normalized and made sign-continuous "
+      "first; a vanishing angle keeps the previous axis ((0, 1, 0) before any).");
+
+  m.def(
+      "axis_angle_to_quaternions",
+      [](const DoubleArray& axis_angle) {
+        require_rows(axis_angle, 4, "axis_angle");
+        const double* d = axis_angle.data();
+        std::vector<Quat> out(static_cast<std::size_t>(axis_angle.shape(0)));
+        for (std::size_t i = 0; i < out.size(); ++i)
+          out[i] = axis_angle_to_quaternion(d[4 * i], Vec3(d[4 * i + 1], d[4 * i + 2], d[4 * i + 3]));
+        return array_from_quats(out);
+      },
+      py::arg("axis_angle"), "Unit quaternions (N, 4) of axis-angle rows (angle, x, y, z); a zero axis gives the identity.");
+
+  m.def(
+      "world_to_parent_space",
+      [](const DoubleArray& positions, const DoubleArray& quaternions, const DoubleArray& parent_matrices) {
+        std::vector<Vec3> x = vecs_from_array(positions, "positions");
+        std::vector<Quat> q = quats_from_array(quaternions, "quaternions");
+        const std::vector<glm::dmat4> parents = matrices4_from_array(parent_matrices, "parent_matrices");
+        {
+          py::gil_scoped_release release;
+          world_to_parent_space(parents, x, q);
+        }
+        return py::make_tuple(array_from_vecs(x), array_from_quats(q));
+      },
+      py::arg("positions"), py::arg("quaternions"), py::arg("parent_matrices"),
+      "World positions (M, 3) and rotations (M, 4) (w, x, y, z) into parent space, parent_matrices (4, 4) or "
+      "(M, 4, 4) row-major (world = parent @ basis): returns (positions (M, 3), quaternions (M, 4)), the rotations "
+      "the nearest proper ones (scale removed; a mirror handled as quaternion.hpp documents), sign-continuous.");
+
   py::class_<RotationSpline>(m, "RotationSpline", R"doc(
 Rotation spline through unit quaternions (w, x, y, z) at key times (float64).
 
@@ -136,7 +282,10 @@ Methods: 'slerp' (C0), 'squad' and 'catmull_rom' (C1 in t, also for uneven times
              options.tension = tension;
              options.continuity = continuity;
              options.bias = bias;
-             return RotationSpline(quats_from_array(quaternions, "quaternions"), optional_times(times), options);
+             const std::vector<Quat> keys = quats_from_array(quaternions, "quaternions");
+             const std::optional<std::vector<double>> knots = optional_times(times);
+             py::gil_scoped_release release;  // the angle table integrates every segment
+             return RotationSpline(keys, knots, options);
            }),
            py::arg("quaternions"), py::arg("times") = py::none(), py::arg("method") = "slerp",
            py::arg("closed") = false, py::arg("tension") = 0.0, py::arg("continuity") = 0.0, py::arg("bias") = 0.0)
@@ -177,124 +326,40 @@ Methods: 'slerp' (C0), 'squad' and 'catmull_rom' (C1 in t, also for uneven times
       .def_property_readonly("method", [](const RotationSpline& s) { return rotation_method_name(s.options().method); });
 
   m.def(
-      "frame_vectors",
-      [](const DoubleArray& positions, const DoubleArray& d1, const DoubleArray& d2, const std::string& mode,
-         const DoubleArray& world_up, bool closed) {
-        const FrameMode frame_mode = parse_frame_mode(mode);
-        const auto x = vecs_from_array(positions, "positions");
-        const auto a = vecs_from_array(d1, "first derivatives");
-        const auto b = vecs_from_array(d2, "second derivatives");
-        const Vec3 w = vec_from_array(world_up, "world_up");
-        require_count(x.size(), a.size(), "positions", "first derivatives");
-        require_count(x.size(), b.size(), "positions", "second derivatives");
-        FrameVectors frames;
-        {
-          py::gil_scoped_release release;
-          frames = path_frame_vectors(frame_mode, x, a, b, w, closed);
-        }
-        return py::make_tuple(array_from_vecs(frames.forward), array_from_vecs(frames.up));
-      },
-      py::arg("positions"), py::arg("d1"), py::arg("d2"), py::arg("mode"), py::arg("world_up"), py::arg("closed") = false,
-      "World frame vectors along sampled path data (all (N, 3), in sample order): returns (forward, up), each "
-      "(N, 3) unit. mode 'tangent' | 'minimal_twist' | 'frenet'; closed: the samples run once round a loop.");
-
-  m.def(
-      "minimal_twist_frames",
-      [](const DoubleArray& positions, const DoubleArray& d1, const DoubleArray& world_up, bool closed) {
-        const auto x = vecs_from_array(positions, "positions");
-        const auto a = vecs_from_array(d1, "first derivatives");
-        const Vec3 w = vec_from_array(world_up, "world_up");
-        FrameVectors frames;
-        double twist = 0.0;
-        {
-          py::gil_scoped_release release;
-          frames = minimal_twist_frames(x, a, w, closed, &twist);
-        }
-        return py::make_tuple(array_from_vecs(frames.forward), array_from_vecs(frames.up), twist);
-      },
-      py::arg("positions"), py::arg("d1"), py::arg("world_up"), py::arg("closed") = false,
-      "Rotation-minimizing frames along samples (N, 3) in order: returns (forward (N, 3), up (N, 3), "
-      "twist_per_length), the last the closing correction's rate (radians per unit length; 0 when open).");
-
-  m.def(
-      "transport_frames",
-      [](const DoubleArray& grid_positions, const DoubleArray& grid_forward, const DoubleArray& grid_up,
-         const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& from, const DoubleArray& positions,
-         const DoubleArray& d1, double twist_per_length) {
-        const auto gx = vecs_from_array(grid_positions, "grid_positions");
-        FrameVectors grid{vecs_from_array(grid_forward, "grid_forward"), vecs_from_array(grid_up, "grid_up")};
-        if (from.ndim() != 1) fail("from must have shape (N,), got ", shape_string(from));
-        std::vector<std::size_t> index(static_cast<std::size_t>(from.size()));
-        for (std::size_t i = 0; i < index.size(); ++i) {
-          const std::int64_t k = from.data()[i];
-          if (k < 0) fail("from[", i, "] must be >= 0, got ", k);
-          index[i] = static_cast<std::size_t>(k);
-        }
-        const auto x = vecs_from_array(positions, "positions");
-        const auto a = vecs_from_array(d1, "first derivatives");
-        FrameVectors frames;
-        {
-          py::gil_scoped_release release;
-          frames = transport_frames(gx, grid, index, x, a, twist_per_length);
-        }
-        return py::make_tuple(array_from_vecs(frames.forward), array_from_vecs(frames.up));
-      },
-      py::arg("grid_positions"), py::arg("grid_forward"), py::arg("grid_up"), py::arg("from"), py::arg("positions"),
-      py::arg("d1"), py::arg("twist_per_length") = 0.0,
-      "Frames at samples (N, 3), each one double-reflection step from grid sample from[i] (int64 (N,)) of a "
-      "minimal_twist_frames result; returns (forward, up), each (N, 3).");
-
-  m.def(
-      "bank_angles",
-      [](const DoubleArray& d1, const DoubleArray& d2, const DoubleArray& speeds, const DoubleArray& world_up,
-         double bank, double max_bank) {
-        const auto a = vecs_from_array(d1, "first derivatives");
-        const auto b = vecs_from_array(d2, "second derivatives");
-        const auto v = vector_from_array(speeds, "speeds");
-        const Vec3 w = vec_from_array(world_up, "world_up");
-        std::vector<double> angles;
-        {
-          py::gil_scoped_release release;
-          angles = bank_angles(a, b, v, w, bank, max_bank);
-        }
-        return py::array_t<double>(angles.size(), angles.data());
-      },
-      py::arg("d1"), py::arg("d2"), py::arg("speeds"), py::arg("world_up"), py::arg("bank"), py::arg("max_bank"),
-      "clamp(bank * signed curvature * speed^2, +-max_bank) per sample, radians, (N,).");
-
-  m.def(
-      "smooth_samples",
-      [](const DoubleArray& t, const DoubleArray& values, double width) {
-        const auto x = vector_from_array(t, "t");
-        const auto y = vector_from_array(values, "values");
-        std::vector<double> out;
-        {
-          py::gil_scoped_release release;
-          out = smooth_samples(x, y, width);
-        }
-        return py::array_t<double>(out.size(), out.data());
-      },
-      py::arg("t"), py::arg("values"), py::arg("width"),
-      "Centered Gaussian smoothing over a window of `width` in t (sigma = width / 6), t non-decreasing; (N,).");
-
-  m.def(
-      "frame_orientations",
-      [](const DoubleArray& forward, const DoubleArray& up, const DoubleArray& roll, const std::string& forward_axis,
-         const std::string& up_axis) {
-        require_distinct_axes(forward_axis, up_axis);
-        FrameVectors frames{vecs_from_array(forward, "forward"), vecs_from_array(up, "up")};
-        const auto r = vector_from_array(roll, "roll");
-        const Vec3 f = parse_local_axis(forward_axis, "forward"), u = parse_local_axis(up_axis, "up");
+      "path_frames",
+      [](const PiecewiseCubic& curve, const DoubleArray& t, const std::string& mode, const std::string& forward,
+         const std::string& up, const DoubleArray& world_up, double bank, double max_bank, double bank_smoothing) {
+        const PathFrameOptions options = frame_options(mode, forward, up, world_up, bank, max_bank, bank_smoothing);
+        const std::vector<double> u = vector_from_array(t, "t");
         std::vector<Quat> q;
         {
           py::gil_scoped_release release;
-          q = frame_orientations(frames, r, f, u);
+          q = path_frames(curve, u, options);
         }
         return array_from_quats(q);
       },
-      py::arg("forward"), py::arg("up"), py::arg("roll"), py::arg("forward_axis"), py::arg("up_axis"),
-      "Quaternions (N, 4) (w, x, y, z) taking the local axes onto the frames, rolled by -roll about forward; "
-      "signs continuous along the rows.");
+      py::arg("curve"), py::arg("t"), py::arg("mode"), py::arg("forward"), py::arg("up"), py::arg("world_up"),
+      py::arg("bank"), py::arg("max_bank"), py::arg("bank_smoothing"),
+      "Orientations (N, 4) (w, x, y, z) of an object following a 3-D PiecewiseCubic at curve parameters t (N,): "
+      "mode 'tangent' | 'minimal_twist' | 'frenet', local axes forward / up ('X', '-X', ... '-Z'), world_up (3,), "
+      "bank, max_bank (radians), bank_smoothing (width in t). GIL released.");
+  m.def(
+      "path_frames",
+      [](const MotionPath& path, const DoubleArray& frames, const std::string& mode, const std::string& forward,
+         const std::string& up, const DoubleArray& world_up, double bank, double max_bank, double bank_smoothing) {
+        const PathFrameOptions options = frame_options(mode, forward, up, world_up, bank, max_bank, bank_smoothing);
+        const std::vector<double> f = vector_from_array(frames, "frames");
+        std::vector<Quat> q;
+        {
+          py::gil_scoped_release release;
+          q = path_frames(path, f, options);
+        }
+        return array_from_quats(q);
+      },
+      py::arg("path"), py::arg("frames"), py::arg("mode"), py::arg("forward"), py::arg("up"), py::arg("world_up"),
+      py::arg("bank"), py::arg("max_bank"), py::arg("bank_smoothing"),
+      "The same along a MotionPath at frames (N,): directions from the curve at t(frame), bank from the speed in "
+      "units per frame, smoothing over frames. GIL released.");
 }
 
 }  // namespace pathpace::python

@@ -3,12 +3,16 @@
 // banking, smoothing, and the quaternions that carry the object's local axes onto the frames.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <random>
 
 #include <glm/geometric.hpp>
 
+#include "pathpace/catmull_rom.hpp"
 #include "pathpace/frames.hpp"
+#include "pathpace/timing.hpp"
 #include "test_support.hpp"
 
 namespace pathpace {
@@ -319,6 +323,191 @@ TEST(FrameOrientations, SignsStayContinuousOverManyTurns) {
   bool negated = false;
   for (const auto& x : q) negated = negated || x.w < -0.5;
   EXPECT_TRUE(negated);
+}
+
+// ---- path_frames end to end --------------------------------------------------------------------
+
+// The helix as a C1 Hermite curve through exact points and tangents at `knots` knots over
+// s in [0, length], parametrized by s (position error ~ h^4 |x''''| / 384 ~ 1e-7 at h ~ 0.1).
+PiecewiseCubic hermite_helix(const Helix& h, double length, int knots) {
+  std::vector<double> s;
+  std::vector<Point> points, tangents;
+  for (int i = 0; i < knots; ++i) {
+    s.push_back(length * i / (knots - 1));
+    points.push_back(Point(h.position(s.back()), 0.0));
+    tangents.push_back(Point(h.tangent(s.back()), 0.0));
+  }
+  return PiecewiseCubic::from_hermite(s, points, tangents, 3);
+}
+
+double distance_up_to_sign(const Quat& a, const Quat& b) { return std::min(glm::length(a - b), glm::length(a + b)); }
+
+Vec3 tangent_of(const PiecewiseCubic& curve, double t) { return glm::normalize(Vec3(curve.evaluate(t, 1))); }
+
+PathFrameOptions mode_options(FrameMode mode) {
+  PathFrameOptions options;
+  options.mode = mode;
+  return options;
+}
+
+std::vector<double> random_parameters(std::mt19937& rng, const PiecewiseCubic& curve, int count) {
+  std::uniform_real_distribution<double> t(curve.t_begin(), curve.t_end());
+  std::vector<double> out(count);
+  for (double& x : out) x = t(rng);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+PiecewiseCubic random_curve(std::mt19937& rng, bool closed = false) {
+  auto points = testing::random_points(rng, 7, 3);
+  CatmullRomOptions options;
+  options.closed = closed;
+  return catmull_rom(points, 3, std::nullopt, options);
+}
+
+TEST(PathFrames, MinimalTwistOnAHelixCurveIsTheAnalyticRmf) {
+  const Helix h;
+  const double length = 4.0 * kPi * h.c();  // two turns
+  const PiecewiseCubic curve = hermite_helix(h, length, 257);
+  std::vector<double> s;
+  for (int i = 0; i < 157; ++i) s.push_back(std::min(length * i / 156.0, curve.t_end()));  // off the grid
+  const auto rmf = path_frames(curve, s, mode_options(FrameMode::MinimalTwist));
+  double worst = 0.0, far_from_frenet = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_LT(glm::length(rotate(rmf[i], Vec3(0, 1, 0)) - tangent_of(curve, s[i])), kTight);
+    worst = std::max(worst, glm::length(rotate(rmf[i], Vec3(0, 0, 1)) - h.rmf_up(s[i])));
+    far_from_frenet = std::max(far_from_frenet, glm::length(rotate(rmf[i], Vec3(0, 0, 1)) - h.binormal(s[i])));
+  }
+  EXPECT_LT(worst, 1e-6);
+  EXPECT_GT(far_from_frenet, 0.5);  // it is not the Frenet frame
+}
+
+TEST(PathFrames, MinimalTwistDependsOnlyOnItsOwnParameterAndConvergesWithTheGrid) {
+  std::mt19937 rng(7);
+  const PiecewiseCubic curve = random_curve(rng);
+  const std::vector<double> t = random_parameters(rng, curve, 50);
+  const PathFrameOptions options = mode_options(FrameMode::MinimalTwist);
+  const auto full = path_frames(curve, t, options);
+  std::vector<double> subset, reversed(t.rbegin(), t.rend());
+  for (std::size_t i = 0; i < t.size(); i += 7) subset.push_back(t[i]);
+  const auto some = path_frames(curve, subset, options), backwards = path_frames(curve, reversed, options);
+  for (std::size_t i = 0; i < subset.size(); ++i) EXPECT_EQ(distance_up_to_sign(some[i], full[7 * i]), 0.0);
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_EQ(distance_up_to_sign(backwards[t.size() - 1 - i], full[i]), 0.0);
+  // Against a 16 times finer transport grid: within the double reflection's O(h^4) error.
+  PathFrameOptions fine = options;
+  fine.minimal_twist_steps = 16 * kMinimalTwistStepsPerSegment;
+  const auto reference = path_frames(curve, t, fine);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    worst = std::max(worst, glm::length(rotate(full[i], Vec3(0, 0, 1)) - rotate(reference[i], Vec3(0, 0, 1))));
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_GT(worst, 0.0);  // the grids differ: the comparison is not of a thing with itself
+}
+
+TEST(PathFrames, ClosedCurveFrameClosesRepeatsEachLoopAndStartsFromTheTangentFrame) {
+  std::vector<Point> points;
+  for (int i = 0; i < 12; ++i) {
+    const double t = 2.0 * kPi * i / 12.0, r = 2.0 + std::cos(3 * t);
+    points.push_back(Point(r * std::cos(2 * t), r * std::sin(2 * t), std::sin(3 * t), 0.0));  // trefoil
+  }
+  CatmullRomOptions closed;
+  closed.closed = true;
+  PiecewiseCubic curve = catmull_rom(points, 3, std::nullopt, closed);
+  curve.set_extrapolation(Extrapolation::Cyclic);
+  const double t0 = curve.t_begin(), period = curve.t_end() - curve.t_begin();
+  const PathFrameOptions options = mode_options(FrameMode::MinimalTwist);
+  const auto ends = path_frames(curve, {t0, t0 + period}, options);
+  EXPECT_LT(distance_up_to_sign(ends[0], ends[1]), kTight);
+  EXPECT_LT(distance_up_to_sign(ends[0], path_frames(curve, {t0}, PathFrameOptions{})[0]), kTight);
+  std::vector<double> t, shifted;
+  for (int i = 0; i < 1200; ++i) t.push_back(t0 + 3.0 * period * i / 1199.0);
+  for (int i = 0; i < 400; ++i) shifted.push_back(t[i] + period);
+  const auto q = path_frames(curve, t, options), later = path_frames(curve, shifted, options);
+  for (std::size_t i = 1; i < q.size(); ++i) EXPECT_GT(glm::dot(q[i - 1], q[i]), 0.9) << i;
+  for (std::size_t i = 0; i < later.size(); ++i) EXPECT_LT(distance_up_to_sign(later[i], q[i]), kTight) << i;
+  // The loop really leaves a twist to close: transported open along the same grid it does not.
+  std::vector<Vec3> x, d1;
+  for (int i = 0; i <= 12 * kMinimalTwistStepsPerSegment; ++i) {
+    const double u = t0 + period * i / (12.0 * kMinimalTwistStepsPerSegment);
+    x.push_back(Vec3(curve.evaluate(u)));
+    d1.push_back(Vec3(curve.evaluate(u, 1)));
+  }
+  x.back() = x.front();
+  const FrameVectors open = minimal_twist_frames(x, d1, Vec3(0, 0, 1), false);
+  EXPECT_GT(glm::length(open.up.back() - open.up.front()), 1e-2);
+}
+
+// Signed roll of `banked` against `plain` about the forward (+Y) axis: positive leans left.
+double roll_between(const Quat& banked, const Quat& plain) {
+  const Quat relative = banked * glm::conjugate(plain);
+  const Vec3 tangent = rotate(plain, Vec3(0, 1, 0));
+  return -2.0 * std::atan2(glm::dot(Vec3(relative.x, relative.y, relative.z), tangent), relative.w);
+}
+
+TEST(PathFrames, MotionPathUsesCurveDirectionsAtItsParametersAndSpeedsPerFrame) {
+  const std::vector<Point> points{Point(0, 0, 0, 0), Point(2, 0, 0, 0), Point(4, 0, 0, 0), Point(6, 0, 0, 0),
+                                  Point(8, 2, 0, 0), Point(8, 4, 0, 0), Point(10, 6, 0, 0), Point(12, 6, 0, 0)};
+  CatmullRomOptions uniform;
+  uniform.alpha = 0.0;
+  const PiecewiseCubic curve = catmull_rom(points, 3, std::nullopt, uniform);
+  const MotionPath path(curve, Timing::ease(1.0, 90.0));
+  std::vector<double> frames;
+  for (int f = 1; f <= 90; ++f) frames.push_back(f);
+  std::vector<double> parameters(frames.size());
+  path.sample_many(frames.data(), frames.size(), MotionQuantity::Parameter, parameters.data());
+  for (FrameMode mode : {FrameMode::Tangent, FrameMode::MinimalTwist, FrameMode::Frenet}) {
+    const auto along = path_frames(path, frames, mode_options(mode)), on_curve = path_frames(curve, parameters, mode_options(mode));
+    for (std::size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(along[i], on_curve[i]);
+  }
+  // At rest (frame 1) it still faces along the curve; the bank uses the speed in units per frame.
+  PathFrameOptions banked;
+  banked.bank = 3.0;
+  banked.max_bank = 1.0;
+  const auto plain = path_frames(path, frames, PathFrameOptions{}), q = path_frames(path, frames, banked);
+  EXPECT_LT(glm::length(rotate(q[0], Vec3(0, 1, 0)) - Vec3(1, 0, 0)), kTight);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const MotionSample s = path.sample(frames[i]);
+    const Vec3 d1(curve.evaluate(s.parameter, 1)), d2(curve.evaluate(s.parameter, 2));
+    const double kappa = glm::cross(d1, d2).z / std::pow(glm::length(d1), 3);
+    const double speed = glm::length(Vec3(s.velocity));
+    const double expected = std::clamp(3.0 * kappa * speed * speed, -1.0, 1.0);
+    EXPECT_NEAR(roll_between(q[i], plain[i]), expected, kTight) << i;
+    largest = std::max(largest, std::abs(expected));
+  }
+  EXPECT_GT(largest, 0.01);  // speeds per frame are small: the check is not 0 = 0
+}
+
+TEST(PathFrames, OptionsAreValidatedOnceWithTheValueInTheMessage) {
+  std::mt19937 rng(8);
+  const PiecewiseCubic curve = random_curve(rng);
+  EXPECT_EQ(error_of([] { parse_frame_mode("x"); }),
+            "unknown frame mode 'x' (expected 'tangent', 'minimal_twist' or 'frenet')");
+  EXPECT_EQ(error_of([] { parse_axis("W", "forward"); }),
+            "unknown forward axis 'W' (expected 'X', '-X', 'Y', '-Y', 'Z' or '-Z')");
+  for (const auto& entry : kFrameModeNames) EXPECT_EQ(parse_frame_mode(entry.name), entry.value);
+  for (const auto& entry : kAxisNames) {
+    EXPECT_EQ(parse_axis(entry.name, "up"), entry.value);
+    EXPECT_EQ(glm::length(axis_vector(entry.value)), 1.0);
+  }
+  auto error_with = [&](auto change) {
+    PathFrameOptions options;
+    change(options);
+    return error_of([&] { path_frames(curve, {0.5}, options); });
+  };
+  EXPECT_EQ(error_with([](PathFrameOptions& o) { o.forward = Axis::Z, o.up = Axis::NegativeZ; }),
+            "forward and up must be different axes, got forward = 'Z' and up = '-Z'");
+  EXPECT_NE(error_with([](PathFrameOptions& o) { o.world_up = Vec3(0.0); }).find("world_up"), std::string::npos);
+  EXPECT_NE(error_with([](PathFrameOptions& o) { o.max_bank = -1.0; }).find("max_bank"), std::string::npos);
+  EXPECT_NE(error_with([](PathFrameOptions& o) { o.bank = NAN; }).find("bank must be finite"), std::string::npos);
+  EXPECT_NE(error_with([](PathFrameOptions& o) { o.bank_smoothing = -2.0; }).find("-2"), std::string::npos);
+  EXPECT_NE(error_with([](PathFrameOptions& o) { o.minimal_twist_steps = 0; }).find("at least 1"), std::string::npos);
+  const PiecewiseCubic flat = catmull_rom(testing::random_points(rng, 4, 2), 2, std::nullopt);
+  EXPECT_NE(error_of([&] { path_frames(flat, {0.5}, PathFrameOptions{}); }).find("3-D"), std::string::npos);
+  // Checked before sampling: even with nothing to sample.
+  EXPECT_NE(error_of([&] { path_frames(flat, {}, PathFrameOptions{}); }).find("3-D"), std::string::npos);
+  EXPECT_TRUE(path_frames(curve, {}, PathFrameOptions{}).empty());
+  EXPECT_NE(error_of([&] { path_frames(curve, {NAN}, PathFrameOptions{}); }).find("NaN"), std::string::npos);
 }
 
 }  // namespace
