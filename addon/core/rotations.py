@@ -157,8 +157,6 @@ class RotationSpline:
 
     def __init__(self, quaternions, times=None, *, method="slerp", closed=False, tension=0.0, continuity=0.0, bias=0.0):
         keys = np.ascontiguousarray(quaternions, dtype=np.float64)
-        if keys.ndim != 2 or keys.shape[1] != 4:
-            raise ValueError(f"quaternions must have shape (N, 4) (w, x, y, z), got {keys.shape}")
         self._native = _native.RotationSpline(
             keys, None if times is None else np.ascontiguousarray(times, dtype=np.float64), method=str(method),
             closed=bool(closed), tension=float(tension), continuity=float(continuity), bias=float(bias))

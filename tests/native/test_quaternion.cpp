@@ -108,6 +108,25 @@ TEST(QuaternionEuler, EveryOrderIsTheProductOfFixedAxisRotationsAndRoundTrips) {
             std::string::npos);
 }
 
+TEST(QuaternionEuler, ContinuousThroughManyTurnsStartingNearTheReference) {
+  // Three turns about a tilted axis: no angle may jump by a whole turn between samples, and the
+  // angles still describe the rotations.
+  const Vec3 axis = glm::normalize(Vec3(0.3, 0.2, 0.93));
+  std::vector<Quat> q;
+  for (int i = 0; i < 2000; ++i) q.push_back(axis_angle(axis, 6.0 * kPi * i / 1999.0));
+  for (const char* order : {"XYZ", "ZXY"}) {
+    const auto angles = quaternions_to_euler(q, order);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      if (i > 0) EXPECT_LT(glm::length(angles[i] - angles[i - 1]), 0.1) << order << i;
+      EXPECT_LT(distance_up_to_sign(euler_to_quaternion(angles[i], order), q[i]), 1e-10) << order << i;
+    }
+  }
+  // The first sample is moved by whole turns toward the reference.
+  const Quat first = euler_to_quaternion(glm::dvec3(0.1, 0.2, 0.3), "XYZ");
+  const glm::dvec3 near = quaternions_to_euler({first}, "XYZ", glm::dvec3(2.0 * kPi, 0.0, -2.0 * kPi))[0];
+  EXPECT_LT(glm::length(near - glm::dvec3(0.1 + 2.0 * kPi, 0.2, 0.3 - 2.0 * kPi)), 1e-12);
+}
+
 TEST(QuaternionAxisAngle, ClosedFormAndTheAxisIsCarriedWhereTheAngleVanishes) {
   const Vec3 axis = glm::normalize(Vec3(1, 2, 2));
   EXPECT_LT(glm::length(axis_angle_to_quaternion(1.2, 3.0 * axis) - axis_angle(axis, 1.2)), 1e-16);

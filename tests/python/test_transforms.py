@@ -1,4 +1,6 @@
-"""Bulk transform helpers against scipy.spatial.transform.Rotation (scipy stores (x, y, z, w))."""
+"""pathpace.core.transforms: marshalling of the native quaternion toolkit (shapes, dtypes, errors)
+and cross-checks against scipy.spatial.transform.Rotation (scipy stores (x, y, z, w)). The math
+itself (closed forms, half turns, continuity, mirrors) is tested in tests/native/test_quaternion.cpp."""
 
 import numpy as np
 import pytest
@@ -21,49 +23,49 @@ def same_rotation(q1, q2, atol=1e-12):
 
 def test_matrices_round_trip_and_match_scipy():
     rotations = Rotation.random(500, random_state=3)
-    q = wxyz(rotations)
-    np.testing.assert_allclose(transforms.quaternions_to_matrices(q), rotations.as_matrix(), atol=1e-14)
-    same_rotation(transforms.matrices_to_quaternions(rotations.as_matrix()), q)
+    q = wxyz(rotations) * RNG.uniform(0.5, 2.0, (500, 1))  # any norm: normalized first
+    matrices = transforms.quaternions_to_matrices(q)
+    assert matrices.shape == (500, 3, 3) and matrices.dtype == np.float64
+    np.testing.assert_allclose(matrices, rotations.as_matrix(), atol=1e-14)
+    back = transforms.matrices_to_quaternions(rotations.as_matrix())
+    assert back.shape == (500, 4) and np.all(back[:, 0] >= 0)
+    same_rotation(back, q)
 
 
 @pytest.mark.parametrize("order", transforms.EULER_ORDERS)
 def test_euler_matches_scipy_extrinsic_order(order):
     rotations = Rotation.random(300, random_state=4)
     angles = transforms.quaternions_to_euler(wxyz(rotations), order)
+    assert angles.shape == (300, 3)
     # Blender's "XYZ" rotates about X first, about fixed axes: scipy's extrinsic "xyz".
-    sequence = order.lower()
     per_axis = np.column_stack([angles[:, "XYZ".index(axis)] for axis in order])
-    np.testing.assert_allclose(Rotation.from_euler(sequence, per_axis).as_matrix(), rotations.as_matrix(), atol=1e-12)
+    np.testing.assert_allclose(Rotation.from_euler(order.lower(), per_axis).as_matrix(), rotations.as_matrix(),
+                               atol=1e-12)
     same_rotation(transforms.euler_to_quaternions(angles, order), wxyz(rotations))
 
 
-@pytest.mark.parametrize("order", ["XYZ", "ZXY"])
-def test_euler_is_continuous_through_many_turns(order):
-    # Spin three times about a tilted axis: angles must never jump by a whole turn.
-    t = np.linspace(0, 6 * np.pi, 2000)
-    axis = np.array([0.3, 0.2, 0.93]) / np.linalg.norm([0.3, 0.2, 0.93])
-    q = np.column_stack([np.cos(t / 2), np.sin(t / 2)[:, None] * axis])
-    angles = transforms.quaternions_to_euler(q, order)
-    assert np.max(np.abs(np.diff(angles, axis=0))) < 0.1
-    same_rotation(transforms.euler_to_quaternions(angles, order), q, atol=1e-10)
-
-
-def test_euler_starts_near_the_reference():
-    q = transforms.euler_to_quaternions(np.array([[0.1, 0.2, 0.3]]), "XYZ")
-    angles = transforms.quaternions_to_euler(q, "XYZ", reference=(2 * np.pi, 0.0, -2 * np.pi))
-    np.testing.assert_allclose(angles[0], [0.1 + 2 * np.pi, 0.2, 0.3 - 2 * np.pi], atol=1e-12)
-
-
-def test_sign_continuity_and_axis_angle():
-    q = wxyz(Rotation.random(50, random_state=5))
+def test_normalized_and_sign_continuous_keep_shapes_and_rotations():
+    q = wxyz(Rotation.random(50, random_state=5)) * 3.0
     q[1::2] *= -1
+    unit = transforms.normalized(q.reshape(5, 10, 4))
+    assert unit.shape == (5, 10, 4)
+    np.testing.assert_allclose(np.linalg.norm(unit, axis=-1), 1.0, atol=1e-15)
+    assert transforms.normalized([1, 0, 0, 0]).shape == (4,)  # ints and a single quaternion
     continuous = transforms.sign_continuous(q)
     assert np.all(np.einsum("ij,ij->i", continuous[1:], continuous[:-1]) >= 0)
     same_rotation(continuous, q)
+
+
+def test_axis_angle_matches_scipys_rotation_vectors():
+    q = wxyz(Rotation.random(50, random_state=5))
     axis_angle = transforms.quaternions_to_axis_angle(q)
+    assert axis_angle.shape == (50, 4)
+    rotvec = axis_angle[:, :1] * axis_angle[:, 1:]
+    np.testing.assert_allclose(Rotation.from_rotvec(rotvec).as_matrix(), Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix(),
+                               atol=1e-12)
     same_rotation(transforms.axis_angle_to_quaternions(axis_angle), q)
     identity = transforms.quaternions_to_axis_angle(np.array([[1.0, 0, 0, 0]]))
-    np.testing.assert_allclose(identity, [[0.0, 0.0, 1.0, 0.0]])
+    np.testing.assert_allclose(identity, [[0.0, 0.0, 1.0, 0.0]])  # Blender's default axis
 
 
 def test_world_to_parent_space_round_trip_with_scaled_parent():
@@ -78,10 +80,22 @@ def test_world_to_parent_space_round_trip_with_scaled_parent():
     np.testing.assert_allclose(world, positions, atol=1e-12)
     world_rotation = parents[:, :3, :3] / 2.5 @ transforms.quaternions_to_matrices(local_q)
     np.testing.assert_allclose(world_rotation, transforms.quaternions_to_matrices(q), atol=1e-12)
+    # One (4, 4) matrix stands for every sample.
+    single_p, single_q = transforms.world_to_parent_space(positions, q, parents[0])
+    assert single_p.shape == (m, 3) and single_q.shape == (m, 4)
+    np.testing.assert_allclose(single_p[0], local_p[0], atol=1e-15)
 
 
-def test_bad_quaternions_raise():
-    with pytest.raises(ValueError, match="quaternion 1 cannot be normalized"):
+def test_bad_input_raises_value_errors_naming_it():
+    with pytest.raises(ValueError, match=r"quaternions\[1\] .* has norm 0"):
         transforms.normalized([[1, 0, 0, 0], [0, 0, 0, 0]])
     with pytest.raises(ValueError, match="unknown Euler order 'XXY'"):
         transforms.quaternions_to_euler([[1.0, 0, 0, 0]], "XXY")
+    with pytest.raises(ValueError, match=r"quaternions\[0\].*finite"):
+        transforms.quaternions_to_matrices([[np.nan, 0, 0, 1]])
+    with pytest.raises(ValueError, match=r"\(N, 3, 3\)"):
+        transforms.matrices_to_quaternions(np.eye(4)[None])
+    with pytest.raises(ValueError, match="parent_matrices"):
+        transforms.world_to_parent_space(np.zeros((2, 3)), [[1.0, 0, 0, 0]] * 2, np.eye(3))
+    with pytest.raises(ValueError, match="one per sample"):
+        transforms.world_to_parent_space(np.zeros((2, 3)), [[1.0, 0, 0, 0]] * 2, np.tile(np.eye(4), (3, 1, 1)))
