@@ -15,7 +15,7 @@ object its parent space), radians per unit of the spline parameter: ``q' = ½ ω
 ``ω = 2 vec(q' q*)``; the body-frame one is ``rotate(conjugate(q), ω)``.
 
     >>> import numpy as np
-    >>> from pathpace.rotations import RotationSpline
+    >>> from pathpace.core.rotations import RotationSpline
     >>> half = np.sqrt(0.5)
     >>> spline = RotationSpline([[1, 0, 0, 0], [half, 0, 0, half]], [0.0, 10.0])
     >>> np.round(spline.evaluate(5.0), 6)      # half of a 90° turn about Z
@@ -114,7 +114,7 @@ def make_sign_continuous(q):
     second-to-last axis have a non-negative dot product (the same rotations; quaternion F-curves
     then never jump). The first row keeps its sign."""
     array = _quaternions(q, "q")
-    if array.ndim < 2:
+    if array.ndim < 2 or array.size == 0:
         return array.copy()
     runs = np.ascontiguousarray(array.reshape((-1,) + array.shape[-2:]))
     return _native.sign_continuous(runs).reshape(array.shape)
@@ -136,14 +136,14 @@ class RotationSpline:
       each key from the Catmull-Rom angular velocity, so the spline is C1 in t also for uneven
       times (for uniform times they are Shoemake's ``q_i exp(-(log(q_i⁻¹q_{i+1}) + log(q_i⁻¹q_{i-1}))/4)``).
     - ``"catmull_rom"``: Hermite data (the keys and Barry-Goldman-weighted angular velocities, as
-      :class:`pathpace.splines.CatmullRom` weights uneven knots) turned into Bézier control
+      :class:`pathpace.core.splines.CatmullRom` weights uneven knots) turned into Bézier control
       quaternions and evaluated by De Casteljau's construction from slerps; C1 in t.
       ``tension`` scales the interior angular velocities by (1 - tension) (Cardinal).
     - ``"kochanek_bartels"``: the same with Kochanek-Bartels tangents; ``tension``,
       ``continuity``, ``bias`` in [-1, 1]. C1 when continuity = 0 (continuity ≠ 0 deliberately
       makes the angular velocity jump at keys).
 
-    Open ends are natural (as in :class:`~pathpace.splines.CatmullRom`); two keys give exactly
+    Open ends are natural (as in :class:`~pathpace.core.splines.CatmullRom`); two keys give exactly
     the slerp for every method. Open splines hold the end orientation outside the domain
     (angular velocity 0); ``closed=True`` repeats the loop, continuously in sign.
 
@@ -209,7 +209,7 @@ class RotationSpline:
 
     def retimed(self, timing):
         """This spline travelled by angle according to ``timing`` (anything with a
-        ``fraction(frames)`` method returning fractions in [0, 1], e.g. :class:`pathpace.timing.Timing`)."""
+        ``fraction(frames)`` method returning fractions in [0, 1], e.g. :class:`pathpace.core.timing.Timing`)."""
         return RetimedRotation(self, timing)
 
     @property
