@@ -7,13 +7,12 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "pathpace/constants.hpp"
 #include "pathpace/errors.hpp"
 
 namespace pathpace {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Vec3 checked_world_up(const Vec3& world_up) {
   for (int d = 0; d < 3; ++d)

@@ -59,8 +59,7 @@ RotationSpline::RotationSpline(const std::vector<Quat>& keys, const std::optiona
   if (times) {
     knots_ = checked_times(*times, n, closed);
   } else {
-    knots_.resize(closed ? n + 1 : n);
-    for (std::size_t i = 0; i < knots_.size(); ++i) knots_[i] = static_cast<double>(i);
+    knots_ = uniform_knots(closed ? n : n - 1);
   }
   const std::size_t S = knots_.size() - 1;  // segments
 

@@ -13,12 +13,12 @@
 #include "pathpace/catmull_rom.hpp"
 #include "pathpace/frames.hpp"
 #include "pathpace/timing.hpp"
+#include "pathpace/constants.hpp"
 #include "test_support.hpp"
 
 namespace pathpace {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kTight = 1e-12;
 
 // Circular helix of radius a and pitch 2 pi b, parametrized by arc length s (c = sqrt(a^2 + b^2)):

@@ -11,6 +11,7 @@
 
 #include "pathpace/euler.hpp"
 #include "pathpace/quaternion.hpp"
+#include "pathpace/constants.hpp"
 #include "test_support.hpp"
 
 namespace pathpace {
@@ -18,7 +19,6 @@ namespace {
 
 using testing::error_of;
 
-constexpr double kPi = 3.14159265358979323846;
 
 Vec3 random_axis(std::mt19937& rng) {
   std::normal_distribution<double> normal;

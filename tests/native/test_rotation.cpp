@@ -290,7 +290,7 @@ TEST(RotationSplineReference, CoaxialKeysFollowTheEuclideanCatmullRomOfTheAngles
   std::vector<Quat> keys;
   for (const auto& a : angles) keys.push_back(glm::angleAxis(a.x, axis));
   for (double tension : {0.0, 0.4}) {
-    const PiecewiseCubic reference = catmull_rom(angles, 1, times, CatmullRomOptions{0.5, tension, false});
+    const PiecewiseCubic reference = catmull_rom(angles, 1, times, CatmullRomOptions{std::nullopt, tension, false});
     for (RotationMethod method : kSmoothMethods) {
       if (method == RotationMethod::Squad && tension != 0.0) continue;
       RotationSplineOptions o;

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "pathpace/constants.hpp"
 #include "pathpace/cubic.hpp"
 #include "pathpace/motion_path.hpp"
 #include "pathpace/names.hpp"
@@ -161,7 +162,7 @@ struct PathFrameOptions {
   Axis up = Axis::Z;       // the local axis put on the frame's up vector (another axis)
   Vec3 world_up{0.0, 0.0, 1.0};
   double bank = 0.0;                            // see bank_angles
-  double max_bank = 0.78539816339744830962;     // 45 degrees
+  double max_bank = kPi / 4.0;                  // 45 degrees
   double bank_smoothing = 0.0;                  // window width in units of the samples (smooth_samples)
   int minimal_twist_steps = kMinimalTwistStepsPerSegment;  // grid steps per segment, >= 1
 };
