@@ -348,6 +348,9 @@ std::vector<Quat> frame_orientations(const FrameVectors& frames, const std::vect
     const Vec3 F = frames.forward[i], U = frames.up[i], S = glm::cross(F, U);
     // R maps the local basis (f, u, s) onto the world frame (F, U, S): R = F f^T + U u^T + S s^T.
     const glm::dmat3 R = glm::outerProduct(F, f) + glm::outerProduct(U, u) + glm::outerProduct(S, s);
+    // GLM's Shepperd conversion (as matrix_to_quaternion) without its w >= 0 canonicalization:
+    // where a Frenet frame flips by a half turn, consecutive quaternions are orthogonal and the
+    // sign the conversion returns decides the continuation, so it is kept as it always was.
     Quat frame = glm::normalize(glm::quat_cast(R));
     if (roll[i] != 0.0) {
       if (!std::isfinite(roll[i])) fail("roll[", i, "] must be finite, got ", roll[i]);
