@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArcLength', 'ArcLengthTable', 'DEFAULT_ARC_LENGTH_TOLERANCE', 'MotionPath', 'PiecewiseCubic', 'RotationSpline', 'Timing', 'bank_angles', 'bezier_path', 'bezier_point', 'catmull_rom', 'compose', 'euler_to_quaternions', 'frame_orientations', 'frame_vectors', 'hermite', 'kochanek_bartels', 'minimal_twist_frames', 'monotone_cubic', 'natural_cubic', 'quaternions_to_euler', 'rotate', 'slerp', 'smooth_samples', 'transport_frames', 'uniform_bspline']
+__all__: list[str] = ['ArcLength', 'ArcLengthTable', 'DEFAULT_ARC_LENGTH_TOLERANCE', 'MotionPath', 'PiecewiseCubic', 'RotationSpline', 'Timing', 'axis_angle_to_quaternions', 'bezier_path', 'bezier_point', 'catmull_rom', 'compose', 'euler_to_quaternions', 'hermite', 'kochanek_bartels', 'matrices_to_quaternions', 'monotone_cubic', 'natural_cubic', 'normalized', 'option_names', 'path_frames', 'quaternions_to_axis_angle', 'quaternions_to_euler', 'quaternions_to_matrices', 'rotate', 'sign_continuous', 'slerp', 'uniform_bspline', 'world_to_parent_space']
 class PiecewiseCubic:
     """
     A curve made of cubic segments over knots t_0 < ... < t_S (float64), points of dimension D in 1..4.
@@ -147,7 +147,7 @@ class ArcLength:
     """
     def __init__(self, curve: PiecewiseCubic, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10) -> None:
         """
-        Integrates the curve's speed to the relative tolerance (1e-14..1e-2). ValueError for a curve of zero length.
+        Integrates the curve's speed to the relative tolerance (1e-14..1e-2); the GIL is released. ValueError for a curve of zero length.
         """
     def distance(self, t: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -192,7 +192,7 @@ class ArcLengthTable:
     """
     def __init__(self, curve: PiecewiseCubic, samples: typing.SupportsInt | typing.SupportsIndex) -> None:
         """
-        samples >= 1 parameter steps over the whole domain. ValueError for zero length.
+        samples >= 1 parameter steps over the whole domain; the GIL is released. ValueError for zero length.
         """
     def distance(self, t: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -242,7 +242,7 @@ class MotionPath:
     """
     def __init__(self, curve: PiecewiseCubic, timing: Timing, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-10) -> None:
         """
-        Wraps copies of curve and timing; the arc length is integrated to tolerance (relative).
+        Wraps copies of curve and timing; the arc length is integrated to tolerance (relative), the GIL released.
         """
     def sample(self, frames: typing.Any, quantity: str) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -327,9 +327,9 @@ class RotationSpline:
         """
         Accumulated angle over the domain (radians).
         """
-def bank_angles(d1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], d2: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], speeds: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], world_up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], bank: typing.SupportsFloat | typing.SupportsIndex, max_bank: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+def axis_angle_to_quaternions(axis_angle: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
-    clamp(bank * signed curvature * speed^2, +-max_bank) per sample, radians, (N,).
+    Unit quaternions (N, 4) of axis-angle rows (angle, x, y, z); a zero axis gives the identity.
     """
 def bezier_path(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, closed: bool = False) -> PiecewiseCubic:
     """
@@ -339,9 +339,9 @@ def bezier_point(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.
     """
     Point (or derivative >= 0 with respect to u) of the single Bezier curve of degree n = len(control_points) - 1, by de Casteljau. control_points (n + 1, D) or (n + 1,); u float -> (D,), array S -> S + (D,), float64; the GIL is released.
     """
-def catmull_rom(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.5, tension: typing.SupportsFloat | typing.SupportsIndex = 0.0, closed: bool = False) -> PiecewiseCubic:
+def catmull_rom(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, alpha: typing.SupportsFloat | typing.SupportsIndex | None = None, tension: typing.SupportsFloat | typing.SupportsIndex = 0.0, closed: bool = False) -> PiecewiseCubic:
     """
-    Catmull-Rom (Cardinal with tension != 0) curve through points (N, D) or (N,). Knots: times (N,), (N + 1,) when closed, or from alpha (0 uniform, 0.5 centripetal, 1 chordal). Open ends have zero second derivative.
+    Catmull-Rom (Cardinal with tension != 0) curve through points (N, D) or (N,). Knots: times (N,), (N + 1,) when closed, or from alpha (0 uniform, 0.5 centripetal, 1 chordal; None: 0.5); alpha together with times raises ValueError. Open ends have zero second derivative.
     """
 def compose(q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], p: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
@@ -351,25 +351,17 @@ def euler_to_quaternions(angles: typing.Annotated[numpy.typing.ArrayLike, numpy.
     """
     Quaternions (M, 4) (w, x, y, z) of Euler angles (M, 3) ((X, Y, Z) components, radians) in a Blender order.
     """
-def frame_orientations(forward: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], roll: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], forward_axis: str, up_axis: str) -> numpy.typing.NDArray[numpy.float64]:
-    """
-    Quaternions (N, 4) (w, x, y, z) taking the local axes onto the frames, rolled by -roll about forward; signs continuous along the rows.
-    """
-def frame_vectors(positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], d1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], d2: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], mode: str, world_up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], closed: bool = False) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
-    """
-    World frame vectors along sampled path data (all (N, 3), in sample order): returns (forward, up), each (N, 3) unit. mode 'tangent' | 'minimal_twist' | 'frenet'; closed: the samples run once round a loop.
-    """
 def hermite(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], tangents: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, closed: bool = False) -> PiecewiseCubic:
     """
     C1 Hermite curve through points (N, D) or (N,) with derivatives dP/dt tangents (same shape) at the knots: times (N,), (N + 1,) when closed, or uniform 0..N-1 (closed 0..N).
     """
-def kochanek_bartels(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, tension: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = 0.0, continuity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = 0.0, bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = 0.0, alpha: typing.SupportsFloat | typing.SupportsIndex = 0.5, closed: bool = False) -> PiecewiseCubic:
+def kochanek_bartels(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] | None = None, tension: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = 0.0, continuity: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = 0.0, bias: typing.Annotated[numpy.typing.ArrayLike, numpy.float64] = 0.0, alpha: typing.SupportsFloat | typing.SupportsIndex | None = None, closed: bool = False) -> PiecewiseCubic:
     """
-    Kochanek-Bartels (TCB) curve through points (N, D) or (N,). tension, continuity, bias: float or (N,). Knots: times (N,), (N + 1,) when closed, or from alpha. T = C = B = 0 is catmull_rom; open ends natural.
+    Kochanek-Bartels (TCB) curve through points (N, D) or (N,). tension, continuity, bias: float or (N,). Knots: times (N,), (N + 1,) when closed, or from alpha (None: 0.5; with times: ValueError). T = C = B = 0 is catmull_rom; open ends natural.
     """
-def minimal_twist_frames(positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], d1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], world_up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], closed: bool = False) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64], float]:
+def matrices_to_quaternions(matrices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
-    Rotation-minimizing frames along samples (N, 3) in order: returns (forward (N, 3), up (N, 3), twist_per_length), the last the closing correction's rate (radians per unit length; 0 when open).
+    Unit quaternions (N, 4) (w, x, y, z), w >= 0, of rotation matrices (N, 3, 3) (Shepperd).
     """
 def monotone_cubic(values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], times: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], method: str = 'steffen') -> PiecewiseCubic:
     """
@@ -379,28 +371,51 @@ def natural_cubic(points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64
     """
     C2 cubic spline through points (N, D) or (N,), one O(N) tridiagonal solve. Knots: times, or uniform 0..N-1. end: 'natural' (P'' = 0 at both ends), 'clamped' (start_tangent, end_tangent: dP/dt) or 'not_a_knot'; closed=True makes it periodic (times then has N + 1 entries).
     """
+def normalized(quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Unit copies of quaternions (N, 4) (w, x, y, z); ValueError naming quaternions[i] for NaN/Inf or zero norm.
+    """
+@typing.overload
+def path_frames(curve: PiecewiseCubic, t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], mode: str, forward: str, up: str, world_up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], bank: typing.SupportsFloat | typing.SupportsIndex, max_bank: typing.SupportsFloat | typing.SupportsIndex, bank_smoothing: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Orientations (N, 4) (w, x, y, z) of an object following a 3-D PiecewiseCubic at curve parameters t (N,): mode 'tangent' | 'minimal_twist' | 'frenet', local axes forward / up ('X', '-X', ... '-Z'), world_up (3,), bank, max_bank (radians), bank_smoothing (width in t). GIL released.
+    """
+@typing.overload
+def path_frames(path: MotionPath, frames: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], mode: str, forward: str, up: str, world_up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], bank: typing.SupportsFloat | typing.SupportsIndex, max_bank: typing.SupportsFloat | typing.SupportsIndex, bank_smoothing: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The same along a MotionPath at frames (N,): directions from the curve at t(frame), bank from the speed in units per frame, smoothing over frames. GIL released.
+    """
+def quaternions_to_axis_angle(quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Blender axis-angle rows (angle, x, y, z) (N, 4) of quaternions (N, 4), normalized and made sign-continuous first; a vanishing angle keeps the previous axis ((0, 1, 0) before any).
+    """
 def quaternions_to_euler(quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], order: str, reference: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Euler angles (M, 3) in radians, (X, Y, Z) components as Blender's rotation_euler stores them, of quaternions (M, 4) (w, x, y, z) for a Blender Euler order ('XYZ' rotates about X first). Continuous: no sample differs from the previous (the first from reference, shape (3,)) by a whole turn.
+    """
+def quaternions_to_matrices(quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Rotation matrices (N, 3, 3) (acting on column vectors) of quaternions (N, 4) (w, x, y, z), normalized first.
     """
 def rotate(q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Row-wise q v q^-1: q (N, 4) (w, x, y, z), normalized first; v (N, 3). Returns (N, 3).
     """
+def sign_continuous(quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], normalize: bool = False) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Quaternions (M, 4) or (B, M, 4) with signs flipped so consecutive rows of each run have a non-negative dot product (the first keeps its sign); normalize=True normalizes (checked) first.
+    """
 def slerp(q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], q1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> numpy.typing.NDArray[numpy.float64]:
     """
     Row-wise slerp on the shorter arc: q0, q1 (N, 4) (w, x, y, z), normalized first; t (N,). Returns (N, 4).
-    """
-def smooth_samples(t: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], width: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
-    """
-    Centered Gaussian smoothing over a window of `width` in t (sigma = width / 6), t non-decreasing; (N,).
-    """
-def transport_frames(grid_positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], grid_forward: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], grid_up: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], from: typing.Annotated[numpy.typing.ArrayLike, numpy.int64], positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], d1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], twist_per_length: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
-    """
-    Frames at samples (N, 3), each one double-reflection step from grid sample from[i] (int64 (N,)) of a minimal_twist_frames result; returns (forward, up), each (N, 3).
     """
 def uniform_bspline(control_points: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], closed: bool = False) -> PiecewiseCubic:
     """
     Uniform cubic B-spline (approximating, C2) of control points (N, D) or (N,): N - 3 segments over knots 0..N-3 (N >= 4), or closed: N segments over 0..N (N >= 3).
     """
+def world_to_parent_space(positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], parent_matrices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+    """
+    World positions (M, 3) and rotations (M, 4) (w, x, y, z) into parent space, parent_matrices (4, 4) or (M, 4, 4) row-major (world = parent @ basis): returns (positions (M, 3), quaternions (M, 4)), the rotations the nearest proper ones (scale removed; a mirror handled as quaternion.hpp documents), sign-continuous.
+    """
 DEFAULT_ARC_LENGTH_TOLERANCE: float = 1e-10
+option_names: dict = {'ease_shape': ('sine', 'parabolic', 'cubic', 'quintic'), 'extrapolation': ('clamp', 'linear', 'cyclic'), 'monotone_method': ('steffen', 'pchip'), 'end_condition': ('natural', 'clamped', 'not_a_knot'), 'rotation_method': ('slerp', 'squad', 'catmull_rom', 'kochanek_bartels'), 'frame_mode': ('tangent', 'minimal_twist', 'frenet'), 'axis': ('X', '-X', 'Y', '-Y', 'Z', '-Z')}

@@ -1,7 +1,8 @@
 """Every option name, and the frozen options of a bake and of an F-curve interpolation (no bpy).
 
 Names the native library parses (ease shapes, axes, frame modes, rotation methods, end
-conditions) are defined once, in C++, and read here from ``_native.option_names``; the names
+conditions) are defined once, in C++, exported as ``_native.option_names`` and exposed by the
+wrapper modules (``timing.EASE_SHAPES``, ``rotations.AXES``, ...), which this module re-uses; the names
 only the planning layer knows (sources, timings, ...) are defined here. Blender's EnumProperty
 items (``pathpace.blender.properties``) and the API's documentation are derived from these
 tuples. Each options class validates its own choices once, at construction; the native calls
@@ -12,15 +13,9 @@ import math
 from dataclasses import dataclass, fields
 from typing import Optional
 
-from .. import _native
-
-_NATIVE = _native.option_names
-
-# ---- names the native library owns -----------------------------------------------------------
-EASE_SHAPES = tuple(_NATIVE["ease_shape"])          # "sine", "parabolic", "cubic", "quintic"
-AXES = tuple(_NATIVE["axis"])                        # "X", "-X", "Y", "-Y", "Z", "-Z"
-END_CONDITIONS = tuple(_NATIVE["end_condition"])     # "natural", "clamped", "not_a_knot", ...
-FRAME_MODES = tuple(_NATIVE["frame_mode"])           # "tangent", "minimal_twist", "frenet"
+from .rotations import AXES, FRAME_MODES, ROTATION_METHODS
+from .splines import END_CONDITIONS
+from .timing import EASE_SHAPES
 
 # ---- names of the planning layer -------------------------------------------------------------
 SOURCES = ("KEYFRAMES", "CURVE")
@@ -31,8 +26,7 @@ TIMING_MODES = ("FRACTION", "SPEED")
 ORIENTATIONS = ("NONE",) + tuple(mode.upper() for mode in FRAME_MODES) + ("KEYS",)
 # Rotation keys are interpolated by the native rotation methods without per-key parameters
 # (Kochanek-Bartels needs tension / continuity / bias per key, which a bake does not take).
-ROTATION_INTERPOLATIONS = tuple(method.upper() for method in _NATIVE["rotation_method"]
-                                if method != "kochanek_bartels")
+ROTATION_INTERPOLATIONS = tuple(method.upper() for method in ROTATION_METHODS if method != "kochanek_bartels")
 FCURVE_METHODS = ("CATMULL_ROM", "NATURAL", "KOCHANEK_BARTELS", "MONOTONE", "B_SPLINE")
 # The end conditions an F-curve stretch can take (a stretch is never closed).
 FCURVE_END_CONDITIONS = tuple(end for end in END_CONDITIONS if end in ("natural", "clamped", "not_a_knot"))

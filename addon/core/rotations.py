@@ -42,9 +42,10 @@ __all__ = [
     "ROTATION_METHODS",
 ]
 
-ROTATION_METHODS = ("slerp", "squad", "catmull_rom", "kochanek_bartels")
-FRAME_MODES = ("tangent", "minimal_twist", "frenet")
-AXES = ("X", "-X", "Y", "-Y", "Z", "-Z")
+# The native name tables (rotation.hpp, frames.hpp), in table order.
+ROTATION_METHODS = tuple(_native.option_names["rotation_method"])
+FRAME_MODES = tuple(_native.option_names["frame_mode"])
+AXES = tuple(_native.option_names["axis"])
 
 
 def _quaternions(q, name):

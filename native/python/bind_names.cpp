@@ -3,8 +3,10 @@
 #include <pybind11/pybind11.h>
 
 #include "pathpace/cubic.hpp"
+#include "pathpace/frames.hpp"
 #include "pathpace/monotone.hpp"
 #include "pathpace/natural.hpp"
+#include "pathpace/rotation.hpp"
 #include "pathpace/timing.hpp"
 
 namespace pathpace::python {
@@ -30,6 +32,9 @@ void bind_names(py::module_& m) {
   names["extrapolation"] = names_of(kExtrapolationNames);
   names["monotone_method"] = names_of(kMonotoneMethodNames);
   names["end_condition"] = names_of(kEndConditionNames);
+  names["rotation_method"] = names_of(kRotationMethodNames);
+  names["frame_mode"] = names_of(kFrameModeNames);
+  names["axis"] = names_of(kAxisNames);
   m.attr("option_names") = names;
 }
 
