@@ -1,284 +1,211 @@
-"""ArcLength, ArcLengthTable and MotionPath from Python: closed forms, scipy.integrate.quad
-references, inverse round trips, equal spacing, degenerate curves and shapes."""
+"""pathpace.core.arclength's own promise: marshalling of parameters, distances and frames,
+ValueError / TypeError for bad input, and arc length cross-checked with scipy.integrate.quad.
+
+The arc-length math (closed forms, the tolerance bound against an independent Simpson
+reference, the inverse, uniform sampling, the notes' table, zero-length stretches, MotionPath's
+derivatives) is tested once, in tests/native/test_arc_length.cpp.
+"""
 
 import numpy as np
 import pytest
 from scipy.integrate import quad
 
+from pathpace import _native
+from pathpace.core import arclength as arclength_module
 from pathpace.core.arclength import DEFAULT_TOLERANCE, ArcLength, ArcLengthTable, MotionPath
 from pathpace.core.splines import CatmullRom, NaturalCubic
 from pathpace.core.timing import Timing
 
 RNG = np.random.default_rng(20261215)
 
+# A straight line from (1, 1, 1) to (9, -3, 9) over t in [0, 2]: a two-point Catmull-Rom is the
+# chord at constant speed |(8, -4, 8)| / 2 = 6, so distance(t) = 6 t and parameter(s) = s / 6
+# (closed form: marshalled values can be checked one by one). Roundoff of the quadrature and the
+# inverse on a length of 12.
+LINE_SPEED, LINE_LENGTH = 6.0, 12.0
+LINE_EXACT = 1e-12
 
-def speed(curve, t):
-    return float(np.linalg.norm(np.atleast_1d(curve.evaluate(t, 1))))
+
+def line():
+    return CatmullRom([[1.0, 1.0, 1.0], [9.0, -3.0, 9.0]], [0.0, 2.0])
 
 
-def reference_distance(curve, t):
-    """Arc length from the curve's start to t by adaptive quadrature per segment (scipy)."""
+# ---- scipy.integrate.quad cross-check -------------------------------------------------------------
+
+# quad's own tolerance, far below every tolerance checked against it.
+QUAD_TOLERANCE = 1e-13
+
+
+def quad_distance(curve, t):
+    """Arc length from the curve's start to t: scipy's adaptive quadrature of |dP/dt| per segment."""
+    def speed(x):
+        return float(np.linalg.norm(np.atleast_1d(curve.evaluate(x, 1))))
+
     knots = curve.knots
     total = 0.0
     for a, b in zip(knots[:-1], knots[1:]):
         if t <= a:
             break
-        value, _ = quad(lambda x: speed(curve, x), a, min(t, b), epsabs=1e-13, epsrel=1e-13, limit=200)
-        total += value
+        total += quad(speed, a, min(t, b), epsabs=QUAD_TOLERANCE, epsrel=QUAD_TOLERANCE, limit=200)[0]
     return total
 
 
-def reference_between(curve, a, b):
-    """Arc length between parameters a < b, splitting at the knots inside."""
-    cuts = np.concatenate(([a], curve.knots[(curve.knots > a) & (curve.knots < b)], [b]))
-    return sum(quad(lambda x: speed(curve, x), lo, hi, epsabs=1e-13, epsrel=1e-13, limit=200)[0]
-               for lo, hi in zip(cuts[:-1], cuts[1:]))
-
-
-def random_curves():
-    return [
-        CatmullRom(RNG.uniform(-3, 3, (6, 3)), np.cumsum(RNG.uniform(0.3, 3.0, 6))),
-        CatmullRom(RNG.uniform(-3, 3, (5, 2)), closed=True),
-        NaturalCubic(RNG.uniform(-3, 3, (6, 3)), np.cumsum(RNG.uniform(0.3, 3.0, 6)) - 4.0),
-    ]
-
-
-# ---- closed forms ---------------------------------------------------------------------------------
-
-def test_straight_line_distance_is_the_chord():
-    direction = np.array([2.0, -1.0, 2.0])  # |direction| = 3
-    curve = CatmullRom([[1.0, 1.0, 1.0], [1.0, 1.0, 1.0] + 4 * direction], [0.0, 2.0])
-    arc = ArcLength(curve)
-    assert arc.length == pytest.approx(12.0, rel=1e-14)
-    t = np.linspace(0.0, 2.0, 17)
-    np.testing.assert_allclose(arc.distance(t), np.linalg.norm(curve.evaluate(t) - curve.evaluate(0.0), axis=1),
-                               rtol=0, atol=1e-12)
-
-
-def parabola():
-    """y = x^2 on [0, 1], exactly: the clamped cubic through (0,0), (1,1) with tangents (1,0),
-    (1,2) is the parametric parabola (u, u^2) (Hermite data of a quadratic determine it)."""
-    return NaturalCubic([[0.0, 0.0], [1.0, 1.0]], [0.0, 1.0], end="clamped", start_tangent=[1.0, 0.0],
-                        end_tangent=[1.0, 2.0])
-
-
-def parabola_distance(u):
-    # int_0^u sqrt(1 + 4x^2) dx
-    return u * np.sqrt(1 + 4 * u * u) / 2 + np.arcsinh(2 * u) / 4
-
-
-@pytest.mark.parametrize("tolerance", [1e-6, 1e-10, 1e-13])
-def test_parabola_matches_asinh_closed_form(tolerance):
-    arc = ArcLength(parabola(), tolerance=tolerance)
-    length = np.sqrt(5) / 2 + np.arcsinh(2) / 4
-    assert abs(arc.length - length) <= tolerance * length
-    u = np.linspace(0, 1, 101)
-    assert np.max(np.abs(arc.distance(u) - parabola_distance(u))) <= tolerance * length
-    # The speed is >= 1, so a distance error e moves the parameter by at most e.
-    np.testing.assert_allclose(arc.parameter(parabola_distance(u)), u, rtol=0, atol=max(1e-13, tolerance * length))
-
-
-def test_helix_against_scipy_quad():
+def helix():
     theta = np.linspace(0, 4 * np.pi, 13)
-    curve = CatmullRom(np.column_stack([np.cos(theta), np.sin(theta), 0.3 * theta]), alpha=0.5)
-    arc = ArcLength(curve, tolerance=1e-12)
-    reference = reference_distance(curve, curve.domain[1])
-    assert arc.length == pytest.approx(reference, rel=1e-12)
-    for t in RNG.uniform(*curve.domain, 6):
-        assert abs(arc.distance(t) - reference_distance(curve, t)) <= 1e-12 * reference
+    return CatmullRom(np.column_stack([np.cos(theta), np.sin(theta), 0.3 * theta]), alpha=0.5)
 
 
-@pytest.mark.parametrize("tolerance", [1e-5, 1e-10])
-def test_random_curves_meet_the_tolerance(tolerance):
-    for curve in random_curves():
-        arc = ArcLength(curve, tolerance=tolerance)
-        reference = reference_distance(curve, curve.domain[1])
-        assert abs(arc.length - reference) <= tolerance * reference
-        for t in RNG.uniform(*curve.domain, 4):
-            assert abs(arc.distance(t) - reference_distance(curve, t)) <= tolerance * reference
+CURVES = {
+    "helix": helix,
+    "catmull_rom_times": lambda: CatmullRom(RNG.uniform(-3, 3, (6, 3)), np.cumsum(RNG.uniform(0.3, 3.0, 6))),
+    "catmull_rom_closed": lambda: CatmullRom(RNG.uniform(-3, 3, (5, 2)), closed=True),
+    "natural_times": lambda: NaturalCubic(RNG.uniform(-3, 3, (6, 3)), np.cumsum(RNG.uniform(0.3, 3.0, 6)) - 4.0),
+}
 
 
-# ---- inverse, sampling, shapes -----------------------------------------------------------------
-
-def test_parameter_inverts_distance():
-    for curve in random_curves():
-        arc = ArcLength(curve)
-        t0, t1 = curve.domain
-        t = np.sort(RNG.uniform(t0, t1, 500))
-        np.testing.assert_allclose(arc.parameter(arc.distance(t)), t, rtol=0, atol=1e-13 * (t1 - t0))
-        shuffled = RNG.permutation(t)
-        np.testing.assert_allclose(arc.parameter(arc.distance(shuffled)), shuffled, rtol=0, atol=1e-13 * (t1 - t0))
-        assert arc.parameter(0.0) == t0 and arc.parameter(arc.length) == t1
-        assert arc.parameter(-1.0) == t0 and arc.parameter(2 * arc.length) == t1
-        assert arc.distance(t0 - 5.0) == 0.0 and arc.distance(t1 + 5.0) == arc.length
+@pytest.mark.parametrize("tolerance", [1e-5, 1e-12])
+@pytest.mark.parametrize("name", CURVES)
+def test_distance_agrees_with_scipy_quad_within_the_tolerance(name, tolerance):
+    # The documented bound |distance(t) - exact| <= tolerance * length.
+    curve = CURVES[name]()
+    arc = ArcLength(curve, tolerance=tolerance)
+    reference = quad_distance(curve, curve.domain[1])
+    assert abs(arc.length - reference) <= tolerance * reference
+    t = RNG.uniform(*curve.domain, 5)
+    np.testing.assert_allclose(arc.distance(t), [quad_distance(curve, x) for x in t], rtol=0, atol=tolerance * reference)
 
 
-def test_shapes_and_scalars():
-    curve = random_curves()[0]
-    arc = ArcLength(curve)
-    assert isinstance(arc.distance(curve.domain[0] + 0.5), float)
-    assert isinstance(arc.parameter(1.0), float)
-    grid = np.linspace(*curve.domain, 12).reshape(3, 4)
-    assert arc.distance(grid).shape == (3, 4) and arc.distance(grid).dtype == np.float64
-    assert arc.parameter(arc.distance(grid)).shape == (3, 4)
-    assert arc.sample_uniform(7).shape == (7, 3)
-    assert arc.parameters_uniform(7).shape == (7,)
-    assert arc.curve is curve
-    assert arc.tolerance == DEFAULT_TOLERANCE == 1e-10
-    assert arc.interval_count >= 2 * curve.segment_count
-    # 1-D points give scalar points, like Curve.evaluate.
-    scalar = ArcLength(CatmullRom([0.0, 2.0, 1.0, 4.0]))
-    assert scalar.sample_uniform(5).shape == (5,)
-    assert scalar.length == pytest.approx(2 + 1 + 3, rel=1e-12)  # a 1-D path's length is its total variation
-
-
-def test_sample_uniform_is_equally_spaced_along_the_curve():
-    for curve in random_curves():
-        arc = ArcLength(curve)
-        t = arc.parameters_uniform(30)
-        points = arc.sample_uniform(30)
-        np.testing.assert_allclose(points, curve.evaluate(t), rtol=0, atol=1e-14)
-        spacing = np.array([reference_between(curve, a, b) for a, b in zip(t[:-1], t[1:])])
-        np.testing.assert_allclose(spacing, arc.length / 29, rtol=1e-9)
-        assert t[0] == curve.domain[0] and t[-1] == curve.domain[1]
-
-
-# ---- the notes' table -----------------------------------------------------------------------------
-
-def test_table_error_shrinks_as_samples_grow():
-    for curve in random_curves():
-        exact = ArcLength(curve, tolerance=1e-13)
-        t = np.linspace(*curve.domain, 301)
-        s = np.linspace(0, exact.length, 301)
-        errors = []
-        for samples in (20, 200, 2000):
-            table = ArcLengthTable(curve, samples)
-            assert table.length < exact.length  # chords are shorter than arcs
-            assert table.parameters.shape == table.distances.shape == (samples + 1,)
-            errors.append(max(np.max(np.abs(table.distance(t) - exact.distance(t))),
-                              np.max(np.abs(exact.distance(table.parameter(s * table.length / exact.length)) - s))))
-            assert table.sample_uniform(5).shape == (5, curve.dimension)
-        # O(1/samples^2): each tenfold refinement gains about a hundredfold.
-        assert errors[1] < errors[0] / 30 and errors[2] < errors[1] / 30, errors
-
-
-def test_table_entries_are_cumulative_chords():
-    curve = parabola()
-    table = ArcLengthTable(curve, 20)  # the notes' 21 entries, parametric steps of 0.05
-    np.testing.assert_allclose(table.parameters, np.arange(21) * 0.05, atol=1e-15)
-    chords = np.linalg.norm(np.diff(curve.evaluate(table.parameters), axis=0), axis=1)
-    np.testing.assert_allclose(np.diff(table.distances), chords, atol=1e-15)
-    assert table.distance(0.125) == pytest.approx((table.distances[2] + table.distances[3]) / 2, abs=1e-15)
-    with pytest.raises(ValueError, match="samples >= 1"):
-        ArcLengthTable(curve, 0)
-
-
-# ---- degenerate input ---------------------------------------------------------------------------
-
-def test_repeated_points_make_zero_length_segments():
-    points = [[0, 0], [0, 0], [0, 0], [1, 1], [3, 0]]  # uniform Catmull-Rom: segment 0 stands still
-    curve = CatmullRom(points, alpha=0.0)
-    arc = ArcLength(curve)
-    assert arc.length == pytest.approx(reference_distance(curve, curve.domain[1]), rel=1e-10)
-    assert arc.distance(0.6) == 0.0
-    t = arc.parameter(np.linspace(0, arc.length, 50))
-    assert t[0] == 0.0 and np.all(t[1:] >= 1.0) and np.all(np.diff(t) > 0)
-    assert np.all(np.isfinite(arc.sample_uniform(20)))
-
-
-def test_zero_length_curve_raises():
-    still = CatmullRom([[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]], alpha=0.0)
-    for build in (lambda: ArcLength(still), lambda: ArcLengthTable(still, 10),
-                  lambda: MotionPath(still, Timing.constant(0, 10))):
-        with pytest.raises(ValueError, match="zero length"):
-            build()
-
-
-def test_bad_arguments():
-    curve = parabola()
-    for tolerance in (0.0, 1e-16, 0.5, float("nan")):
-        with pytest.raises(ValueError, match="tolerance"):
-            ArcLength(curve, tolerance=tolerance)
-    with pytest.raises(TypeError):
-        ArcLength(np.zeros((3, 3)))
-    with pytest.raises(TypeError):
-        ArcLength(curve, 1e-8)  # tolerance is keyword-only
-    arc = ArcLength(curve)
-    with pytest.raises(ValueError, match="count >= 2"):
-        arc.sample_uniform(1)
-    with pytest.raises(ValueError, match="NaN"):
-        arc.parameter(float("nan"))
-
-
-# ---- MotionPath ---------------------------------------------------------------------------------
-
-def test_constant_timing_gives_equal_steps_along_a_catmull_rom():
-    curve = CatmullRom(RNG.uniform(-3, 3, (7, 3)), alpha=0.5)
-    path = MotionPath(curve, Timing.constant(1, 49))
-    frames = np.arange(1, 50, dtype=float)
-    t = path.parameter(frames)
-    assert t.shape == (49,)
-    steps = np.array([reference_between(curve, a, b) for a, b in zip(t[:-1], t[1:])])
-    np.testing.assert_allclose(steps, path.length / 48, rtol=1e-9)
-    np.testing.assert_allclose(np.diff(path.distance(frames)), path.length / 48, rtol=1e-12)
-    np.testing.assert_allclose(path.speed(frames), path.length / 48, rtol=1e-14)
-
-
-@pytest.mark.parametrize("timing", [Timing.constant(0, 30), Timing.ease(0, 30, shape="quintic"),
-                                    Timing.from_speed([0, 10, 30], [0.5, 2.0, 1.0])], ids=["constant", "ease", "speed"])
-def test_velocity_and_acceleration_are_derivatives(timing):
-    curve = NaturalCubic(RNG.uniform(-3, 3, (6, 3)))
-    path = MotionPath(curve, timing)
-    frames = np.linspace(1.1, 28.7, 23)
-    # Central differences: truncation h^2 |P'''| / 6, roundoff ~ 1e-14 / h (the inverse's precision).
-    h = 1e-4
-    velocity_fd = (path.position(frames + h) - path.position(frames - h)) / (2 * h)
-    acceleration_fd = (path.velocity(frames + h) - path.velocity(frames - h)) / (2 * h)
-    velocity, acceleration = path.velocity(frames), path.acceleration(frames)
-    scale_v, scale_a = np.max(np.abs(velocity)), np.max(np.abs(acceleration))
-    np.testing.assert_allclose(velocity, velocity_fd, rtol=0, atol=1e-6 * scale_v)
-    np.testing.assert_allclose(acceleration, acceleration_fd, rtol=0, atol=1e-5 * scale_a)
-    np.testing.assert_allclose(np.linalg.norm(velocity, axis=1), path.speed(frames), rtol=1e-12)
-    # The position is the curve at the parameter, and that parameter is at the timed distance.
-    np.testing.assert_allclose(path.position(frames), curve.evaluate(path.parameter(frames)), atol=1e-14)
-    np.testing.assert_allclose(path.arc_length.distance(path.parameter(frames)),
-                               path.length * timing.fraction(frames), rtol=1e-13)
-
+# ---- closed form through the whole stack -----------------------------------------------------------
 
 def test_notes_example_on_a_straight_path():
-    # (-5, 0, 0) at frame 22 to (5, 0, 0) at 67, at rest at 22, fastest at 34, stopped at 67.
-    curve = CatmullRom([[-5.0, 0, 0], [5.0, 0, 0]])
-    timing = Timing.ease(22, 67, accel_end=34, decel_start=34, shape="parabolic")
-    path = MotionPath(curve, timing)
+    # (-5, 0, 0) at frame 22 to (5, 0, 0) at 67, at rest at 22, fastest at 34, stopped at 67: the
+    # speed is length 10 times the timing's triangle of height 2/45, and along a straight line the
+    # distance covered is the x offset.
+    path = MotionPath(CatmullRom([[-5.0, 0, 0], [5.0, 0, 0]]),
+                      Timing.ease(22, 67, accel_end=34, decel_start=34, shape="parabolic"))
     np.testing.assert_allclose(path.position([22, 67]), [[-5, 0, 0], [5, 0, 0]], atol=1e-12)
     frames = np.linspace(22, 67, 4501)
     speed = path.speed(frames)
-    assert speed[0] == 0.0 and abs(speed[-1]) < 1e-15
     assert frames[np.argmax(speed)] == pytest.approx(34.0)
     assert speed.max() == pytest.approx(10 * 2 / 45, rel=1e-12)
-    # Distance along a straight line is the x offset.
     np.testing.assert_allclose(path.position(frames)[:, 0] + 5.0, path.distance(frames), atol=1e-12)
 
 
-def test_motion_path_surface():
-    curve = CatmullRom(RNG.uniform(-3, 3, (5, 3)))
+# ---- marshalling ----------------------------------------------------------------------------------
+
+def test_scalars_give_floats():
+    arc, table = ArcLength(line()), ArcLengthTable(line(), 8)
+    path = MotionPath(line(), Timing.constant(0, 10))
+    for value in (1, 1.0, np.float32(1.0), np.int64(1)):
+        for query in (arc.distance, arc.parameter, table.distance, table.parameter, path.parameter, path.distance,
+                      path.speed):
+            assert type(query(value)) is float, query
+    assert arc.distance(1) == pytest.approx(LINE_SPEED, abs=LINE_EXACT)
+    assert arc.parameter(3) == pytest.approx(3 / LINE_SPEED, abs=LINE_EXACT)
+    assert isinstance(arc.length, float) and arc.length == pytest.approx(LINE_LENGTH, abs=LINE_EXACT)
+    assert path.position(5.0).shape == (3,) and path.velocity(5).dtype == np.float64
+
+
+@pytest.mark.parametrize("shape", [(0,), (7,), (3, 4), (2, 3, 2)])
+def test_arrays_keep_their_shape(shape):
+    arc = ArcLength(line())
+    t = np.linspace(0.0, 2.0, int(np.prod(shape))).reshape(shape)
+    for out in (arc.distance(t), arc.parameter(t), ArcLengthTable(line(), 4).distance(t)):
+        assert out.shape == shape and out.dtype == np.float64
+    np.testing.assert_allclose(arc.distance(t), LINE_SPEED * t, rtol=0, atol=LINE_EXACT)
+    np.testing.assert_allclose(arc.parameter(LINE_SPEED * t), t, rtol=0, atol=LINE_EXACT)
+    path = MotionPath(line(), Timing.constant(0, 2))  # frame f is at parameter f
+    for query in (path.parameter, path.distance, path.speed):
+        assert query(t).shape == shape and query(t).dtype == np.float64
+    for query in (path.position, path.velocity, path.acceleration):
+        assert query(t).shape == shape + (3,) and query(t).dtype == np.float64
+    np.testing.assert_allclose(path.position(t), line().evaluate(t), rtol=0, atol=LINE_EXACT)
+
+
+def test_lists_integers_float32_and_strided_input_are_accepted():
+    arc = ArcLength(line())
+    s = np.arange(12, dtype=np.int64).reshape(3, 4)
+    expected = s / LINE_SPEED
+    inputs = {
+        "list": (s.tolist(), expected),
+        "int64": (s, expected),
+        "float32": (s.astype(np.float32), expected),
+        "fortran order": (np.asfortranarray(s.astype(float)), expected),
+        "reversed view": (s.astype(float)[:, ::-1], expected[:, ::-1]),
+        "strided view": (np.repeat(s.astype(float), 2, axis=1)[:, ::2], expected),
+    }
+    for name, (value, want) in inputs.items():
+        out = arc.parameter(value)
+        assert out.dtype == np.float64, name
+        np.testing.assert_allclose(out, want, rtol=0, atol=LINE_EXACT, err_msg=name)
+
+
+def test_uniform_samples_and_table_shapes():
+    arc = ArcLength(line())
+    assert arc.parameters_uniform(np.int64(5)).shape == (5,)
+    np.testing.assert_allclose(arc.sample_uniform(5), line().evaluate(np.linspace(0, 2, 5)), rtol=0, atol=LINE_EXACT)
+    table = ArcLengthTable(line(), 20)
+    assert table.samples == 20
+    assert table.parameters.shape == table.distances.shape == (21,) and table.distances.dtype == np.float64
+    assert table.sample_uniform(6).shape == (6, 3) and table.parameters_uniform(6).shape == (6,)
+
+
+def test_one_dimensional_points_give_scalar_points():
+    # Like Curve.evaluate: no trailing axis for a curve of 1-D points.
+    curve = CatmullRom([0.0, 2.0, 1.0, 4.0])
+    assert ArcLength(curve).sample_uniform(5).shape == (5,)
+    assert ArcLengthTable(curve, 10).sample_uniform(5).shape == (5,)
+    path = MotionPath(curve, Timing.constant(0, 10))
+    assert type(path.position(2.0)) is float and type(path.velocity(2)) is float
+    assert path.position(np.arange(4.0)).shape == (4,) and path.acceleration(np.arange(8.0).reshape(2, 4)).shape == (2, 4)
+    # A native PiecewiseCubic has no 1-D flag: it keeps the (D,) axis.
+    assert ArcLength(curve.native).sample_uniform(5).shape == (5, 1)
+
+
+def test_adapters_take_curves_and_native_objects():
+    curve = helix()
+    arc = ArcLength(curve)
+    assert arc.curve is curve and isinstance(arc.native, _native.ArcLength)
+    assert arc.tolerance == DEFAULT_TOLERANCE == _native.DEFAULT_ARC_LENGTH_TOLERANCE
+    assert arc.interval_count >= 2 * curve.segment_count
+    assert ArcLength(curve.native).length == arc.length
+    assert repr(arc).startswith(f"<ArcLength length={arc.length:.12g} of <CatmullRom D=3")
+    assert repr(ArcLengthTable(curve, 5)).startswith("<ArcLengthTable length=")
     timing = Timing.ease(10, 40)
     path = MotionPath(curve, timing)
-    assert path.curve is curve and path.timing is timing
-    assert path.length == pytest.approx(ArcLength(curve).length, rel=1e-14)
-    frames = np.array([40.0, 5.0, 12.5, 30.0, 12.5, 45.0])  # unsorted, repeated, outside
-    sorted_frames = np.sort(frames)
-    order = np.argsort(frames)
-    for query in (path.position, path.velocity, path.acceleration, path.parameter, path.distance, path.speed):
-        np.testing.assert_allclose(query(frames)[order], query(sorted_frames), rtol=1e-12, atol=1e-14)
-    assert path.position(frames).shape == (6, 3) and path.acceleration(frames).shape == (6, 3)
-    assert path.position(frames.reshape(2, 3)).shape == (2, 3, 3)
-    assert path.parameter(12.5) == pytest.approx(path.parameter(frames)[2]) and isinstance(path.parameter(12.5), float)
-    np.testing.assert_array_equal(path.position(5.0), curve.evaluate(curve.domain[0]))
-    np.testing.assert_array_equal(path.position(45.0), curve.evaluate(curve.domain[1]))
-    np.testing.assert_array_equal(path.velocity([5.0, 45.0]), np.zeros((2, 3)))
-    # 1-D points: scalar positions, like the curve.
-    line = MotionPath(CatmullRom([0.0, 3.0, 1.0]), Timing.constant(0, 10))
-    assert isinstance(line.position(2.0), float) and line.velocity(np.arange(4.0)).shape == (4,)
-    with pytest.raises(TypeError):
-        MotionPath(curve, "ease")
+    assert path.curve is curve and path.timing is timing and isinstance(path.native, _native.MotionPath)
+    assert path.length == arc.length
+    shared = path.arc_length
+    assert isinstance(shared, ArcLength) and shared.curve is curve and shared.length == path.length
+    from_native = MotionPath(curve, timing.native)  # a native Timing is wrapped
+    assert isinstance(from_native.timing, Timing) and from_native.timing.native is timing.native
+    assert repr(path).startswith("<MotionPath length=") and "<Timing ease [10, 40]" in repr(path)
+    assert set(arclength_module.__all__) == {"ArcLength", "ArcLengthTable", "MotionPath", "DEFAULT_TOLERANCE"}
+
+
+# ---- errors ---------------------------------------------------------------------------------------
+
+STILL = [[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]]  # uniform Catmull-Rom through one point: zero length
+
+
+@pytest.mark.parametrize("build, error, message", [
+    (lambda: ArcLength(line(), tolerance=0.5), ValueError, r"tolerance.*got 0.5"),
+    (lambda: ArcLength(CatmullRom(STILL, alpha=0.0)), ValueError, "zero length"),
+    (lambda: ArcLengthTable(CatmullRom(STILL, alpha=0.0), 10), ValueError, "zero length"),
+    (lambda: MotionPath(CatmullRom(STILL, alpha=0.0), Timing.constant(0, 10)), ValueError, "zero length"),
+    (lambda: ArcLengthTable(line(), 0), ValueError, r"samples >= 1.*got 0"),
+    (lambda: ArcLength(line()).sample_uniform(1), ValueError, r"count >= 2.*got 1"),
+    (lambda: ArcLength(line()).parameters_uniform(-1), ValueError, r"count must be >= 0, got -1"),
+    (lambda: ArcLength(line()).parameter([0.0, float("nan")]), ValueError, "NaN"),
+    (lambda: MotionPath(line(), Timing.constant(0, 1)).position(float("nan")), ValueError, "NaN"),
+    (lambda: ArcLength(line()).sample_uniform(2.5), TypeError, r"count must be an integer, got 2.5"),
+    (lambda: ArcLengthTable(line(), True), TypeError, r"count must be an integer, got True"),
+    (lambda: ArcLength(np.zeros((3, 3))), TypeError, r"expected a pathpace.splines.Curve .* got ndarray"),
+    (lambda: ArcLength(line(), 1e-8), TypeError, "positional"),  # tolerance is keyword-only
+    (lambda: MotionPath(line(), "ease"), TypeError, r"expected a pathpace.timing.Timing, got str"),
+], ids=["tolerance", "zero_length", "zero_length_table", "zero_length_path", "samples", "count_native",
+        "count_binding", "parameter_nan", "frame_nan", "count_float", "count_bool", "not_a_curve", "keyword_only",
+        "not_a_timing"])
+def test_bad_input_raises(build, error, message):
+    with pytest.raises(error, match=message):
+        build()
