@@ -38,12 +38,13 @@ QUAD_TOLERANCE = 1e-13
 
 def quad_distance(curve, t):
     """Arc length from the curve's start to t: scipy's adaptive quadrature of |dP/dt| per segment."""
+
     def speed(x):
         return float(np.linalg.norm(np.atleast_1d(curve.evaluate(x, 1))))
 
     knots = curve.knots
     total = 0.0
-    for a, b in zip(knots[:-1], knots[1:]):
+    for a, b in zip(knots[:-1], knots[1:], strict=True):
         if t <= a:
             break
         total += quad(speed, a, min(t, b), epsabs=QUAD_TOLERANCE, epsrel=QUAD_TOLERANCE, limit=200)[0]
@@ -72,17 +73,21 @@ def test_distance_agrees_with_scipy_quad_within_the_tolerance(name, tolerance):
     reference = quad_distance(curve, curve.domain[1])
     assert abs(arc.length - reference) <= tolerance * reference
     t = RNG.uniform(*curve.domain, 5)
-    np.testing.assert_allclose(arc.distance(t), [quad_distance(curve, x) for x in t], rtol=0, atol=tolerance * reference)
+    np.testing.assert_allclose(
+        arc.distance(t), [quad_distance(curve, x) for x in t], rtol=0, atol=tolerance * reference
+    )
 
 
 # ---- closed form through the whole stack -----------------------------------------------------------
+
 
 def test_notes_example_on_a_straight_path():
     # (-5, 0, 0) at frame 22 to (5, 0, 0) at 67, at rest at 22, fastest at 34, stopped at 67: the
     # speed is length 10 times the timing's triangle of height 2/45, and along a straight line the
     # distance covered is the x offset.
-    path = MotionPath(CatmullRom([[-5.0, 0, 0], [5.0, 0, 0]]),
-                      Timing.ease(22, 67, accel_end=34, decel_start=34, shape="parabolic"))
+    path = MotionPath(
+        CatmullRom([[-5.0, 0, 0], [5.0, 0, 0]]), Timing.ease(22, 67, accel_end=34, decel_start=34, shape="parabolic")
+    )
     np.testing.assert_allclose(path.position([22, 67]), [[-5, 0, 0], [5, 0, 0]], atol=1e-12)
     frames = np.linspace(22, 67, 4501)
     speed = path.speed(frames)
@@ -93,12 +98,20 @@ def test_notes_example_on_a_straight_path():
 
 # ---- marshalling ----------------------------------------------------------------------------------
 
+
 def test_scalars_give_floats():
     arc, table = ArcLength(line()), ArcLengthTable(line(), 8)
     path = MotionPath(line(), Timing.constant(0, 10))
     for value in (1, 1.0, np.float32(1.0), np.int64(1)):
-        for query in (arc.distance, arc.parameter, table.distance, table.parameter, path.parameter, path.distance,
-                      path.speed):
+        for query in (
+            arc.distance,
+            arc.parameter,
+            table.distance,
+            table.parameter,
+            path.parameter,
+            path.distance,
+            path.speed,
+        ):
             assert type(query(value)) is float, query
     assert arc.distance(1) == pytest.approx(LINE_SPEED, abs=LINE_EXACT)
     assert arc.parameter(3) == pytest.approx(3 / LINE_SPEED, abs=LINE_EXACT)
@@ -157,7 +170,8 @@ def test_one_dimensional_points_give_scalar_points():
     assert ArcLengthTable(curve, 10).sample_uniform(5).shape == (5,)
     path = MotionPath(curve, Timing.constant(0, 10))
     assert type(path.position(2.0)) is float and type(path.velocity(2)) is float
-    assert path.position(np.arange(4.0)).shape == (4,) and path.acceleration(np.arange(8.0).reshape(2, 4)).shape == (2, 4)
+    assert path.position(np.arange(4.0)).shape == (4,)
+    assert path.acceleration(np.arange(8.0).reshape(2, 4)).shape == (2, 4)
     # A native PiecewiseCubic has no 1-D flag: it keeps the (D,) axis.
     assert ArcLength(curve.native).sample_uniform(5).shape == (5, 1)
 
@@ -188,24 +202,41 @@ def test_adapters_take_curves_and_native_objects():
 STILL = [[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]]  # uniform Catmull-Rom through one point: zero length
 
 
-@pytest.mark.parametrize("build, error, message", [
-    (lambda: ArcLength(line(), tolerance=0.5), ValueError, r"tolerance.*got 0.5"),
-    (lambda: ArcLength(CatmullRom(STILL, alpha=0.0)), ValueError, "zero length"),
-    (lambda: ArcLengthTable(CatmullRom(STILL, alpha=0.0), 10), ValueError, "zero length"),
-    (lambda: MotionPath(CatmullRom(STILL, alpha=0.0), Timing.constant(0, 10)), ValueError, "zero length"),
-    (lambda: ArcLengthTable(line(), 0), ValueError, r"samples >= 1.*got 0"),
-    (lambda: ArcLength(line()).sample_uniform(1), ValueError, r"count >= 2.*got 1"),
-    (lambda: ArcLength(line()).parameters_uniform(-1), ValueError, r"count must be >= 0, got -1"),
-    (lambda: ArcLength(line()).parameter([0.0, float("nan")]), ValueError, "NaN"),
-    (lambda: MotionPath(line(), Timing.constant(0, 1)).position(float("nan")), ValueError, "NaN"),
-    (lambda: ArcLength(line()).sample_uniform(2.5), TypeError, r"count must be an integer, got 2.5"),
-    (lambda: ArcLengthTable(line(), True), TypeError, r"count must be an integer, got True"),
-    (lambda: ArcLength(np.zeros((3, 3))), TypeError, r"expected a pathpace.splines.Curve .* got ndarray"),
-    (lambda: ArcLength(line(), 1e-8), TypeError, "positional"),  # tolerance is keyword-only
-    (lambda: MotionPath(line(), "ease"), TypeError, r"expected a pathpace.timing.Timing, got str"),
-], ids=["tolerance", "zero_length", "zero_length_table", "zero_length_path", "samples", "count_native",
-        "count_binding", "parameter_nan", "frame_nan", "count_float", "count_bool", "not_a_curve", "keyword_only",
-        "not_a_timing"])
+@pytest.mark.parametrize(
+    "build, error, message",
+    [
+        (lambda: ArcLength(line(), tolerance=0.5), ValueError, r"tolerance.*got 0.5"),
+        (lambda: ArcLength(CatmullRom(STILL, alpha=0.0)), ValueError, "zero length"),
+        (lambda: ArcLengthTable(CatmullRom(STILL, alpha=0.0), 10), ValueError, "zero length"),
+        (lambda: MotionPath(CatmullRom(STILL, alpha=0.0), Timing.constant(0, 10)), ValueError, "zero length"),
+        (lambda: ArcLengthTable(line(), 0), ValueError, r"samples >= 1.*got 0"),
+        (lambda: ArcLength(line()).sample_uniform(1), ValueError, r"count >= 2.*got 1"),
+        (lambda: ArcLength(line()).parameters_uniform(-1), ValueError, r"count must be >= 0, got -1"),
+        (lambda: ArcLength(line()).parameter([0.0, float("nan")]), ValueError, "NaN"),
+        (lambda: MotionPath(line(), Timing.constant(0, 1)).position(float("nan")), ValueError, "NaN"),
+        (lambda: ArcLength(line()).sample_uniform(2.5), TypeError, r"count must be an integer, got 2.5"),
+        (lambda: ArcLengthTable(line(), True), TypeError, r"count must be an integer, got True"),
+        (lambda: ArcLength(np.zeros((3, 3))), TypeError, r"expected a pathpace.splines.Curve .* got ndarray"),
+        (lambda: ArcLength(line(), 1e-8), TypeError, "positional"),  # tolerance is keyword-only
+        (lambda: MotionPath(line(), "ease"), TypeError, r"expected a pathpace.timing.Timing, got str"),
+    ],
+    ids=[
+        "tolerance",
+        "zero_length",
+        "zero_length_table",
+        "zero_length_path",
+        "samples",
+        "count_native",
+        "count_binding",
+        "parameter_nan",
+        "frame_nan",
+        "count_float",
+        "count_bool",
+        "not_a_curve",
+        "keyword_only",
+        "not_a_timing",
+    ],
+)
 def test_bad_input_raises(build, error, message):
     with pytest.raises(error, match=message):
         build()

@@ -16,8 +16,17 @@ from scipy.interpolate import BSpline as ScipyBSpline
 
 from pathpace import _native
 from pathpace.core import splines
-from pathpace.core.splines import (Bezier, BSpline, CatmullRom, Curve, Hermite, KochanekBartels, MonotoneCubic,
-                                   NaturalCubic, bezier_point)
+from pathpace.core.splines import (
+    Bezier,
+    BSpline,
+    CatmullRom,
+    Curve,
+    Hermite,
+    KochanekBartels,
+    MonotoneCubic,
+    NaturalCubic,
+    bezier_point,
+)
 
 RNG = np.random.default_rng(20261214)
 
@@ -47,8 +56,9 @@ BUILDERS = {
     "catmull_rom": lambda p, t: CatmullRom(p, t),
     "natural_cubic": lambda p, t: NaturalCubic(p, t),
     "hermite": lambda p, t: Hermite(p, np.cos(np.arange(np.size(p), dtype=float)).reshape(np.shape(p)), t),
-    "kochanek_bartels": lambda p, t: KochanekBartels(p, t, tension=0.2, continuity=np.sin(np.arange(len(p))) / 3,
-                                                     bias=-0.3),
+    "kochanek_bartels": lambda p, t: KochanekBartels(
+        p, t, tension=0.2, continuity=np.sin(np.arange(len(p))) / 3, bias=-0.3
+    ),
     "bezier": lambda p, t: Bezier(bezier_controls(np.asarray(p, dtype=float)), t),
     "bspline": lambda p, t: BSpline(p),
     "monotone_cubic": lambda p, t: MonotoneCubic(p, t),
@@ -65,11 +75,16 @@ def build(name, dimension, n=6):
 
 
 def cases(dimensions):
-    return [pytest.param(name, d, id=f"{name}-{d}d") for name in BUILDERS for d in dimensions
-            if d == 1 or name not in ONE_DIMENSIONAL_ONLY]
+    return [
+        pytest.param(name, d, id=f"{name}-{d}d")
+        for name in BUILDERS
+        for d in dimensions
+        if d == 1 or name not in ONE_DIMENSIONAL_ONLY
+    ]
 
 
 # ---- marshalling --------------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("name, dimension", cases((1, 2, 3, 4)))
 def test_shapes_and_dtypes(name, dimension):
@@ -85,8 +100,9 @@ def test_shapes_and_dtypes(name, dimension):
             out = curve.evaluate(grid, derivative)
             assert out.shape == grid.shape + (dimension,) and out.dtype == np.float64
     # An array gives, element by element, what each float gives; curve(t) is curve.evaluate(t).
-    np.testing.assert_array_equal(curve.evaluate(t.reshape(3, 4), 1).reshape(12, dimension),
-                                  [curve.evaluate(x, 1) for x in t])
+    np.testing.assert_array_equal(
+        curve.evaluate(t.reshape(3, 4), 1).reshape(12, dimension), [curve.evaluate(x, 1) for x in t]
+    )
     np.testing.assert_array_equal(curve(t), curve.evaluate(t))
     for controls in (curve.to_bezier(), curve.coefficients()):
         assert controls.shape == (segments, 4, dimension) and controls.dtype == np.float64
@@ -149,19 +165,23 @@ def test_input_of_any_dtype_and_layout_is_accepted(name):
 
 def test_per_key_values_and_tangents_of_any_form_are_accepted():
     points, times = RNG.normal(size=(5, 2)), uneven_times(5)
-    per_key = KochanekBartels(points, times, tension=[0.2] * 5, continuity=np.full(5, -0.1, np.float32),
-                              bias=np.zeros(5, int))
+    per_key = KochanekBartels(
+        points, times, tension=[0.2] * 5, continuity=np.full(5, -0.1, np.float32), bias=np.zeros(5, int)
+    )
     broadcast = KochanekBartels(points, times, tension=0.2, continuity=np.float32(-0.1), bias=0)
     np.testing.assert_array_equal(per_key.coefficients(), broadcast.coefficients())
     as_list = NaturalCubic(points.tolist(), times, end="clamped", start_tangent=[1, 0], end_tangent=(0.5, -2))
-    as_array = NaturalCubic(points, times, end="clamped", start_tangent=np.array([1.0, 0.0]),
-                            end_tangent=np.array([0.5, -2.0]))
+    as_array = NaturalCubic(
+        points, times, end="clamped", start_tangent=np.array([1.0, 0.0]), end_tangent=np.array([0.5, -2.0])
+    )
     np.testing.assert_array_equal(as_list.coefficients(), as_array.coefficients())
     scalar = NaturalCubic(points[:, 0], times, end="clamped", start_tangent=1, end_tangent=np.float32(0.5))
     np.testing.assert_array_equal(scalar.coefficients(), as_array.coefficients()[..., 0])
     tangents = np.cos(np.arange(10.0)).reshape(5, 2)
-    np.testing.assert_array_equal(Hermite(points, tangents.tolist(), times).coefficients(),
-                                  Hermite(points, np.asfortranarray(tangents), times).coefficients())
+    np.testing.assert_array_equal(
+        Hermite(points, tangents.tolist(), times).coefficients(),
+        Hermite(points, np.asfortranarray(tangents), times).coefficients(),
+    )
 
 
 def test_bezier_point_shapes():
@@ -191,9 +211,20 @@ def test_extrapolation_is_a_keyword_and_a_property():
 
 
 def test_module_surface():
-    assert set(splines.__all__) == {"EXTRAPOLATIONS", "END_CONDITIONS", "MONOTONE_METHODS", "Curve", "CatmullRom",
-                                    "NaturalCubic", "Hermite", "KochanekBartels", "Bezier", "BSpline", "MonotoneCubic",
-                                    "bezier_point"}
+    assert set(splines.__all__) == {
+        "EXTRAPOLATIONS",
+        "END_CONDITIONS",
+        "MONOTONE_METHODS",
+        "Curve",
+        "CatmullRom",
+        "NaturalCubic",
+        "Hermite",
+        "KochanekBartels",
+        "Bezier",
+        "BSpline",
+        "MonotoneCubic",
+        "bezier_point",
+    }
     for name in splines.__all__:
         if not name.isupper():
             assert getattr(splines, name).__doc__, name
@@ -206,14 +237,15 @@ def test_module_surface():
 
 # ---- option names ---------------------------------------------------------------------------------
 
+
 def expected_list(names):
     return ", ".join(f"'{name}'" for name in names[:-1]) + f" or '{names[-1]}'"
 
 
 def test_option_names_are_the_native_tables():
-    assert splines.EXTRAPOLATIONS == _native.option_names["extrapolation"]
-    assert splines.END_CONDITIONS == _native.option_names["end_condition"]
-    assert splines.MONOTONE_METHODS == _native.option_names["monotone_method"]
+    assert _native.option_names["extrapolation"] == splines.EXTRAPOLATIONS
+    assert _native.option_names["end_condition"] == splines.END_CONDITIONS
+    assert _native.option_names["monotone_method"] == splines.MONOTONE_METHODS
     values, times = [0.0, 1.0, 3.0, 2.0], [0.0, 1.0, 2.0, 4.0]
     for end in splines.END_CONDITIONS:
         tangents = {"start_tangent": 1.0, "end_tangent": 0.0} if end == "clamped" else {}
@@ -221,9 +253,11 @@ def test_option_names_are_the_native_tables():
     for method in splines.MONOTONE_METHODS:
         MonotoneCubic(values, times, method=method)
     # Unknown names are rejected, quoted, with the table's names listed.
-    for build_bad, table in ((lambda: NaturalCubic(values, end="wrap"), splines.END_CONDITIONS),
-                             (lambda: MonotoneCubic(values, times, method="wrap"), splines.MONOTONE_METHODS),
-                             (lambda: setattr(CatmullRom(values), "extrapolation", "wrap"), splines.EXTRAPOLATIONS)):
+    for build_bad, table in (
+        (lambda: NaturalCubic(values, end="wrap"), splines.END_CONDITIONS),
+        (lambda: MonotoneCubic(values, times, method="wrap"), splines.MONOTONE_METHODS),
+        (lambda: setattr(CatmullRom(values), "extrapolation", "wrap"), splines.EXTRAPOLATIONS),
+    ):
         with pytest.raises(ValueError) as error:
             build_bad()
         assert "'wrap'" in str(error.value) and expected_list(table) in str(error.value)
@@ -231,32 +265,69 @@ def test_option_names_are_the_native_tables():
 
 # ---- errors: each binding's own checks, one native check per builder, the wrapper's own ------------
 
-@pytest.mark.parametrize("build_bad, message", [
-    # shape checks of the binding (convert.hpp, bind_spline_family.cpp), naming the argument
-    (lambda: CatmullRom(np.zeros((3, 5))), r"points must have shape \(N,\) or \(N, D\) with D in 1..4, got \(3, 5\)"),
-    (lambda: Bezier(np.zeros((7, 2, 2))), r"control_points must have shape \(N,\) or \(N, D\) .* got \(7, 2, 2\)"),
-    (lambda: CatmullRom([[0.0], [1.0]], [[0.0, 1.0]]), r"times must have shape \(N,\), got \(1, 2\)"),
-    (lambda: NaturalCubic([[0.0, 1.0], [1.0, 1.0]], end="clamped", start_tangent=[1, 2, 3], end_tangent=[0, 0]),
-     r"start_tangent must have shape \(2,\) to match the points, got \(3,\)"),
-    (lambda: Hermite([[0.0, 0.0], [1.0, 1.0]], [1.0, 0.0]), r"tangents must have the shape of points \(2, 2\), got \(2,\)"),
-    (lambda: KochanekBartels([0.0, 1.0, 2.0], continuity=[[0.0]]), r"continuity must be a float or have shape \(N,\)"),
-    # one native validation per builder, passed through as ValueError
-    (lambda: CatmullRom([[0.0], [1.0], [2.0]], [0.0, 1.0, 1.0]), r"times\[2\] = 1 after times\[1\] = 1"),
-    (lambda: NaturalCubic([[0.0, 0.0], [np.nan, 1.0]]), r"points\[1\]\[0\] must be finite, got nan"),
-    (lambda: Hermite([[0.0, 0.0], [1.0, 1.0]], [[1.0, 0.0]]), "one tangent per point: 2 points, got 1 tangents"),
-    (lambda: KochanekBartels([0.0, 1.0, 2.0], tension=[0.1, 0.2]), r"one value or one per point \(3\), got 2"),
-    (lambda: Bezier(np.zeros((5, 3))), r"3k \+ 1 control points .* got 5"),
-    (lambda: BSpline(np.zeros((3, 2))), "open uniform cubic B-spline needs at least 4 points, got 3"),
-    (lambda: MonotoneCubic(np.zeros((4, 3)), [0, 1, 2, 3]), "1-D values .* got points of dimension 3"),
-    (lambda: bezier_point(np.zeros((0, 2)), 0.5), "at least 1 control point, got 0"),
-    (lambda: CatmullRom([0.0, 1.0, 3.0]).evaluate(0.5, derivative=3), "derivative must be 0, 1 or 2, got 3"),
-    # options the wrapper passes as "not given" unless given
-    (lambda: CatmullRom([[0, 0], [1, 0], [2, 1]], [0, 1, 3], alpha=0.5), r"got alpha = 0.5 together with times"),
-    (lambda: NaturalCubic([[0, 0], [1, 0], [2, 1]], start_tangent=[1, 2]),
-     r"start_tangent applies to end='clamped' only, got start_tangent = \(1, 2\) with end='natural'"),
-    # the wrapper's own check
-    (lambda: MonotoneCubic([0.0, 1.0, 2.0], None), "needs explicit times .* got None"),
-], ids=lambda value: None if callable(value) else value[:24])
+
+@pytest.mark.parametrize(
+    "build_bad, message",
+    [
+        # shape checks of the binding (convert.hpp, bind_spline_family.cpp), naming the argument
+        (
+            lambda: CatmullRom(np.zeros((3, 5))),
+            r"points must have shape \(N,\) or \(N, D\) with D in 1..4, got \(3, 5\)",
+        ),
+        (lambda: Bezier(np.zeros((7, 2, 2))), r"control_points must have shape \(N,\) or \(N, D\) .* got \(7, 2, 2\)"),
+        (lambda: CatmullRom([[0.0], [1.0]], [[0.0, 1.0]]), r"times must have shape \(N,\), got \(1, 2\)"),
+        (
+            lambda: NaturalCubic([[0.0, 1.0], [1.0, 1.0]], end="clamped", start_tangent=[1, 2, 3], end_tangent=[0, 0]),
+            r"start_tangent must have shape \(2,\) to match the points, got \(3,\)",
+        ),
+        (
+            lambda: Hermite([[0.0, 0.0], [1.0, 1.0]], [1.0, 0.0]),
+            r"tangents must have the shape of points \(2, 2\), got \(2,\)",
+        ),
+        (
+            lambda: KochanekBartels([0.0, 1.0, 2.0], continuity=[[0.0]]),
+            r"continuity must be a float or have shape \(N,\)",
+        ),
+        # one native validation per builder, passed through as ValueError
+        (lambda: CatmullRom([[0.0], [1.0], [2.0]], [0.0, 1.0, 1.0]), r"times\[2\] = 1 after times\[1\] = 1"),
+        (lambda: NaturalCubic([[0.0, 0.0], [np.nan, 1.0]]), r"points\[1\]\[0\] must be finite, got nan"),
+        (lambda: Hermite([[0.0, 0.0], [1.0, 1.0]], [[1.0, 0.0]]), "one tangent per point: 2 points, got 1 tangents"),
+        (lambda: KochanekBartels([0.0, 1.0, 2.0], tension=[0.1, 0.2]), r"one value or one per point \(3\), got 2"),
+        (lambda: Bezier(np.zeros((5, 3))), r"3k \+ 1 control points .* got 5"),
+        (lambda: BSpline(np.zeros((3, 2))), "open uniform cubic B-spline needs at least 4 points, got 3"),
+        (lambda: MonotoneCubic(np.zeros((4, 3)), [0, 1, 2, 3]), "1-D values .* got points of dimension 3"),
+        (lambda: bezier_point(np.zeros((0, 2)), 0.5), "at least 1 control point, got 0"),
+        (lambda: CatmullRom([0.0, 1.0, 3.0]).evaluate(0.5, derivative=3), "derivative must be 0, 1 or 2, got 3"),
+        # options the wrapper passes as "not given" unless given
+        (lambda: CatmullRom([[0, 0], [1, 0], [2, 1]], [0, 1, 3], alpha=0.5), r"got alpha = 0.5 together with times"),
+        (
+            lambda: NaturalCubic([[0, 0], [1, 0], [2, 1]], start_tangent=[1, 2]),
+            r"start_tangent applies to end='clamped' only, got start_tangent = \(1, 2\) with end='natural'",
+        ),
+        # the wrapper's own check
+        (lambda: MonotoneCubic([0.0, 1.0, 2.0], None), "needs explicit times .* got None"),
+    ],
+    ids=[
+        "points_shape",
+        "control_points_shape",
+        "times_shape",
+        "tangent_shape",
+        "tangents_shape",
+        "per_key_shape",
+        "catmull_rom",
+        "natural_cubic",
+        "hermite",
+        "kochanek_bartels",
+        "bezier",
+        "bspline",
+        "monotone_cubic",
+        "bezier_point",
+        "evaluate",
+        "alpha_with_times",
+        "tangent_without_clamped",
+        "monotone_without_times",
+    ],
+)
 def test_bad_input_raises_value_error_quoting_it(build_bad, message):
     with pytest.raises(ValueError, match=message):
         build_bad()
@@ -264,10 +335,16 @@ def test_bad_input_raises_value_error_quoting_it(build_bad, message):
 
 # ---- scipy cross-checks -----------------------------------------------------------------------------
 
+
 def assert_agrees(curve, reference, t, derivatives=(0, 1, 2)):
     for derivative in derivatives:
-        np.testing.assert_allclose(curve.evaluate(t, derivative), reference(t, derivative), rtol=SCIPY, atol=SCIPY,
-                                   err_msg=f"derivative {derivative}")
+        np.testing.assert_allclose(
+            curve.evaluate(t, derivative),
+            reference(t, derivative),
+            rtol=SCIPY,
+            atol=SCIPY,
+            err_msg=f"derivative {derivative}",
+        )
 
 
 @pytest.mark.parametrize("dimension", [None, 3])
@@ -286,8 +363,11 @@ def test_clamped_and_not_a_knot_agree_with_scipy(dimension):
     start, end = (0.5, -2.0) if dimension is None else (np.array([0.5, 1.0]), np.array([-2.0, 0.0]))
     t = np.linspace(times[0], times[-1], 301)
     assert_agrees(NaturalCubic(points, times, end="not_a_knot"), CubicSpline(times, points, bc_type="not-a-knot"), t)
-    assert_agrees(NaturalCubic(points, times, end="clamped", start_tangent=start, end_tangent=end),
-                  CubicSpline(times, points, bc_type=((1, start), (1, end))), t)
+    assert_agrees(
+        NaturalCubic(points, times, end="clamped", start_tangent=start, end_tangent=end),
+        CubicSpline(times, points, bc_type=((1, start), (1, end))),
+        t,
+    )
 
 
 def test_closed_natural_agrees_with_scipy_periodic():
@@ -295,8 +375,11 @@ def test_closed_natural_agrees_with_scipy_periodic():
     times = uneven_times(n + 1)
     points = RNG.normal(size=(n, 2))
     t = np.linspace(times[0], times[-1], 500)
-    assert_agrees(NaturalCubic(points, times, closed=True),
-                  CubicSpline(times, np.vstack([points, points[:1]]), bc_type="periodic"), t)
+    assert_agrees(
+        NaturalCubic(points, times, closed=True),
+        CubicSpline(times, np.vstack([points, points[:1]]), bc_type="periodic"),
+        t,
+    )
 
 
 def test_coefficients_and_bezier_export_are_scipys_pieces():
@@ -308,8 +391,9 @@ def test_coefficients_and_bezier_export_are_scipys_pieces():
     for j in range(4):
         np.testing.assert_allclose(curve.coefficients()[:, j], reference.c[3 - j] * h**j, rtol=SCIPY, atol=SCIPY)
     t = np.linspace(times[0], times[-1], 401)
-    np.testing.assert_allclose(BPoly(np.moveaxis(curve.to_bezier(), 1, 0), times)(t), reference(t), rtol=SCIPY,
-                               atol=SCIPY)
+    np.testing.assert_allclose(
+        BPoly(np.moveaxis(curve.to_bezier(), 1, 0), times)(t), reference(t), rtol=SCIPY, atol=SCIPY
+    )
 
 
 @pytest.mark.parametrize("closed", [False, True])
@@ -320,16 +404,22 @@ def test_hermite_agrees_with_scipy_cubic_hermite(dimension, closed):
     points, tangents = RNG.normal(size=shape), RNG.normal(size=shape)
     times = uneven_times(n + 1 if closed else n)
     # Closed: the curve comes back to the first point with the first tangent at times[-1].
-    reference = CubicHermiteSpline(times, np.concatenate([points, points[:1]]) if closed else points,
-                                   np.concatenate([tangents, tangents[:1]]) if closed else tangents)
+    reference = CubicHermiteSpline(
+        times,
+        np.concatenate([points, points[:1]]) if closed else points,
+        np.concatenate([tangents, tangents[:1]]) if closed else tangents,
+    )
     assert_agrees(Hermite(points, tangents, times, closed=closed), reference, np.linspace(times[0], times[-1], 333))
 
 
 @pytest.mark.parametrize("n", [2, 3, 4, 9, 30])
 def test_monotone_pchip_is_scipys_pchip(n):
     times, values = uneven_times(n), RNG.normal(size=n)
-    assert_agrees(MonotoneCubic(values, times, method="pchip"), PchipInterpolator(times, values),
-                  np.linspace(times[0], times[-1], 777))
+    assert_agrees(
+        MonotoneCubic(values, times, method="pchip"),
+        PchipInterpolator(times, values),
+        np.linspace(times[0], times[-1], 777),
+    )
 
 
 @pytest.mark.parametrize("closed", [False, True])
@@ -352,8 +442,15 @@ def test_bezier_path_is_scipys_bernstein_polynomial(closed):
     controls = bezier_controls(anchors, closed)
     segments = 5 if closed else 4
     times = uneven_times(segments + 1)
-    pieces = np.stack([controls[3 * k:3 * k + 4] if 3 * k + 4 <= len(controls) else
-                       np.concatenate([controls[3 * k:], controls[:1]]) for k in range(segments)], axis=1)
+    pieces = np.stack(
+        [
+            controls[3 * k : 3 * k + 4]
+            if 3 * k + 4 <= len(controls)
+            else np.concatenate([controls[3 * k :], controls[:1]])
+            for k in range(segments)
+        ],
+        axis=1,
+    )
     assert_agrees(Bezier(controls, times, closed=closed), BPoly(pieces, times), np.linspace(times[0], times[-1], 301))
 
 
@@ -363,5 +460,10 @@ def test_bezier_point_is_scipys_bernstein_polynomial(degree):
     reference = BPoly(controls[:, None, :], [0.0, 1.0])  # extrapolates outside [0, 1], like bezier_point
     u = np.linspace(-0.2, 1.2, 57)
     for derivative in range(degree + 2):
-        np.testing.assert_allclose(bezier_point(controls, u, derivative), reference(u, derivative), rtol=SCIPY,
-                                   atol=SCIPY * 10**derivative, err_msg=f"derivative {derivative}")
+        np.testing.assert_allclose(
+            bezier_point(controls, u, derivative),
+            reference(u, derivative),
+            rtol=SCIPY,
+            atol=SCIPY * 10**derivative,
+            err_msg=f"derivative {derivative}",
+        )

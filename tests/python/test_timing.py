@@ -25,6 +25,7 @@ def closed_form(frames):
 
 # ---- marshalling ------------------------------------------------------------------------------
 
+
 def test_scalars_give_floats():
     timing = Timing.constant(START, END)
     for frame in (15, 15.0, np.float32(15.0), np.int64(15)):
@@ -66,8 +67,11 @@ def test_key_arrays_of_any_dtype_and_layout_are_accepted():
     frames, fractions = [0, 10, 15, 40], [0, 0.25, 0.375, 1]  # collinear: constant speed 1/40
     reference = Timing.from_keys(np.array(frames, float), np.array(fractions, float))
     strided_frames = np.repeat(np.array(frames, dtype=np.int32), 2)[::2]
-    for built in (Timing.from_keys(frames, fractions), Timing.from_keys(strided_frames, np.float32(fractions)),
-                  Timing.from_speed(strided_frames, [1, 1, 1, 1])):
+    for built in (
+        Timing.from_keys(frames, fractions),
+        Timing.from_keys(strided_frames, np.float32(fractions)),
+        Timing.from_speed(strided_frames, [1, 1, 1, 1]),
+    ):
         np.testing.assert_allclose(built.fraction(np.arange(41)), reference.fraction(np.arange(41)), rtol=0, atol=EXACT)
         assert isinstance(built.start, float) and (built.start, built.end) == (0.0, 40.0)
 
@@ -97,8 +101,9 @@ def test_surface():
 
 # ---- option names -----------------------------------------------------------------------------
 
+
 def test_ease_shapes_are_the_native_table():
-    assert EASE_SHAPES == _native.option_names["ease_shape"]
+    assert _native.option_names["ease_shape"] == EASE_SHAPES
     assert isinstance(EASE_SHAPES, tuple) and len(EASE_SHAPES) == len(set(EASE_SHAPES)) >= 1
     for shape in EASE_SHAPES:
         assert Timing.ease(0, 30, shape=shape).native.shape == shape
@@ -110,15 +115,20 @@ def test_ease_shapes_are_the_native_table():
 
 # ---- errors: one per native entry point and per binding check ------------------------------------
 
-@pytest.mark.parametrize("build, message", [
-    (lambda: Timing.constant(10, 10), r"end must come after start: start = 10, end = 10"),
-    (lambda: Timing.ease(22, 67, accel_end=70), r"accel_end must lie in \[start, end\] = \[22, 67\], got 70"),
-    (lambda: Timing.from_keys([0, 1, 2], [0, 0.6, 0.5]), r"fractions must not decrease .*fractions\[2\] = 0.5"),
-    (lambda: Timing.from_keys([[0, 1]], [[0, 1]]), r"(frames|fractions) must have shape \(N,\), got \(1, 2\)"),
-    (lambda: Timing.from_speed([0, 1, 2], [1, -0.5, 1]), r"speeds must be >= 0 .*speeds\[1\] = -0.5"),
-    (lambda: Timing.from_speed([0, 1], np.zeros((2, 1))), r"speeds must have shape \(N,\), got \(2, 1\)"),
-    (lambda: Timing.constant(0, 1).rate([0.5, float("nan")]), r"frame must not be NaN"),
-], ids=["constant", "ease", "from_keys", "keys_shape", "from_speed", "speeds_shape", "evaluate"])
+
+@pytest.mark.parametrize(
+    "build, message",
+    [
+        (lambda: Timing.constant(10, 10), r"end must come after start: start = 10, end = 10"),
+        (lambda: Timing.ease(22, 67, accel_end=70), r"accel_end must lie in \[start, end\] = \[22, 67\], got 70"),
+        (lambda: Timing.from_keys([0, 1, 2], [0, 0.6, 0.5]), r"fractions must not decrease .*fractions\[2\] = 0.5"),
+        (lambda: Timing.from_keys([[0, 1]], [[0, 1]]), r"(frames|fractions) must have shape \(N,\), got \(1, 2\)"),
+        (lambda: Timing.from_speed([0, 1, 2], [1, -0.5, 1]), r"speeds must be >= 0 .*speeds\[1\] = -0.5"),
+        (lambda: Timing.from_speed([0, 1], np.zeros((2, 1))), r"speeds must have shape \(N,\), got \(2, 1\)"),
+        (lambda: Timing.constant(0, 1).rate([0.5, float("nan")]), r"frame must not be NaN"),
+    ],
+    ids=["constant", "ease", "from_keys", "keys_shape", "from_speed", "speeds_shape", "evaluate"],
+)
 def test_bad_input_raises_value_error_quoting_it(build, message):
     with pytest.raises(ValueError, match=message):
         build()
