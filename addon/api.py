@@ -13,12 +13,23 @@ from dataclasses import dataclass, field
 import bpy
 
 from .blender import compat, sources, write
-from .core import bake as planning, keyframes
+from .core import bake as planning
+from .core import keyframes
 from .core.bake import BakeSummary
 from .core.options import BakeOptions, InterpolateOptions
 
-__all__ = ["BakeOptions", "BakeSummary", "InterpolateOptions", "InterpolationSummary", "bake", "bake_path",
-           "bake_paths", "interpolate", "interpolate_fcurves", "selected_fcurves"]
+__all__ = [
+    "BakeOptions",
+    "BakeSummary",
+    "InterpolateOptions",
+    "InterpolationSummary",
+    "bake",
+    "bake_path",
+    "bake_paths",
+    "interpolate",
+    "interpolate_fcurves",
+    "selected_fcurves",
+]
 
 
 @dataclass
@@ -47,8 +58,18 @@ def selected_fcurves(objects):
 # ---- F-curves ------------------------------------------------------------------------------
 
 
-def interpolate_fcurves(fcurves, method="CATMULL_ROM", *, scope="SELECTED", output="HANDLES", step=1.0,
-                        tension=0.0, continuity=0.0, bias=0.0, end="natural"):
+def interpolate_fcurves(
+    fcurves,
+    method="CATMULL_ROM",
+    *,
+    scope="SELECTED",
+    output="HANDLES",
+    step=1.0,
+    tension=0.0,
+    continuity=0.0,
+    bias=0.0,
+    end="natural",
+):
     """Make ``fcurves`` follow ``method``'s curve through their keys; returns an :class:`InterpolationSummary`.
 
     ``method``: ``"CATMULL_ROM"`` (``tension``: Cardinal), ``"NATURAL"`` (``end`` = "natural" |
@@ -62,11 +83,13 @@ def interpolate_fcurves(fcurves, method="CATMULL_ROM", *, scope="SELECTED", outp
     ``output``: ``"HANDLES"``, exact Bezier handles (FREE), keys stay editable, Blender's own
     evaluation follows the curve to float32 precision; ``"BAKE"``, LINEAR keys every ``step``
     frames (subframes allowed) over each stretch, replacing its inner keys (its end keys stay, so
-    the curve beyond them keeps its shape). Segments outside the stretches do not change. Locked and hidden curves are skipped, as are curves with fewer than 2
+    the curve beyond them keeps its shape). Segments outside the stretches do not change. Locked
+    and hidden curves are skipped, as are curves with fewer than 2
     keys in scope (a warning each). Everything is computed before anything is written.
     """
-    options = InterpolateOptions(method=method, scope=scope, output=output, step=step, tension=tension,
-                                 continuity=continuity, bias=bias, end=end)
+    options = InterpolateOptions(
+        method=method, scope=scope, output=output, step=step, tension=tension, continuity=continuity, bias=bias, end=end
+    )
     return interpolate(fcurves, options)
 
 
@@ -102,12 +125,36 @@ def _bake_options(arguments):
     return BakeOptions(**{name: arguments[name] for name in BakeOptions.names()})
 
 
-def bake_path(obj, *, source="KEYFRAMES", curve="", spline_index=0, interpolation="CATMULL_ROM", alpha=0.5,
-              tension=0.0, continuity=0.0, bias=0.0, timing="CONSTANT", frame_start=None, frame_end=None,
-              accel_end=None, decel_start=None, ease_shape="sine", timing_property="pathpace_timing",
-              timing_mode="FRACTION", orientation="NONE", forward_axis="Y", up_axis="Z", bank=0.0,
-              max_bank=math.radians(45.0), bank_smoothing=0.0, rotation_interpolation="SQUAD", step=1.0,
-              new_action=False, progress=None):
+def bake_path(
+    obj,
+    *,
+    source="KEYFRAMES",
+    curve="",
+    spline_index=0,
+    interpolation="CATMULL_ROM",
+    alpha=0.5,
+    tension=0.0,
+    continuity=0.0,
+    bias=0.0,
+    timing="CONSTANT",
+    frame_start=None,
+    frame_end=None,
+    accel_end=None,
+    decel_start=None,
+    ease_shape="sine",
+    timing_property="pathpace_timing",
+    timing_mode="FRACTION",
+    orientation="NONE",
+    forward_axis="Y",
+    up_axis="Z",
+    bank=0.0,
+    max_bank=math.radians(45.0),
+    bank_smoothing=0.0,
+    rotation_interpolation="SQUAD",
+    step=1.0,
+    new_action=False,
+    progress=None,
+):
     """Bake ``obj``'s motion along a path into keys; returns a :class:`BakeSummary`.
 
     Options (the operator's properties have the same names and defaults):
@@ -145,12 +192,36 @@ def bake_path(obj, *, source="KEYFRAMES", curve="", spline_index=0, interpolatio
     return bake([obj], _bake_options(locals()), progress=progress)[0]
 
 
-def bake_paths(objects, *, source="KEYFRAMES", curve="", spline_index=0, interpolation="CATMULL_ROM", alpha=0.5,
-               tension=0.0, continuity=0.0, bias=0.0, timing="CONSTANT", frame_start=None, frame_end=None,
-               accel_end=None, decel_start=None, ease_shape="sine", timing_property="pathpace_timing",
-               timing_mode="FRACTION", orientation="NONE", forward_axis="Y", up_axis="Z", bank=0.0,
-               max_bank=math.radians(45.0), bank_smoothing=0.0, rotation_interpolation="SQUAD", step=1.0,
-               new_action=False, progress=None):
+def bake_paths(
+    objects,
+    *,
+    source="KEYFRAMES",
+    curve="",
+    spline_index=0,
+    interpolation="CATMULL_ROM",
+    alpha=0.5,
+    tension=0.0,
+    continuity=0.0,
+    bias=0.0,
+    timing="CONSTANT",
+    frame_start=None,
+    frame_end=None,
+    accel_end=None,
+    decel_start=None,
+    ease_shape="sine",
+    timing_property="pathpace_timing",
+    timing_mode="FRACTION",
+    orientation="NONE",
+    forward_axis="Y",
+    up_axis="Z",
+    bank=0.0,
+    max_bank=math.radians(45.0),
+    bank_smoothing=0.0,
+    rotation_interpolation="SQUAD",
+    step=1.0,
+    new_action=False,
+    progress=None,
+):
     """Bake several objects with the same options (those of :func:`bake_path`); returns a
     :class:`BakeSummary` per object. Every bake is computed before any is written.
 
@@ -166,8 +237,10 @@ def _check_no_ancestors(objects):
         ancestor = obj.parent
         while ancestor is not None:
             if ancestor.name in names:
-                raise ValueError(f"'{obj.name}' and its parent '{ancestor.name}' are baked together, but the child's "
-                                 f"world-space path depends on the parent's new motion: bake '{ancestor.name}' first")
+                raise ValueError(
+                    f"'{obj.name}' and its parent '{ancestor.name}' are baked together, but the child's "
+                    f"world-space path depends on the parent's new motion: bake '{ancestor.name}' first"
+                )
             ancestor = ancestor.parent
 
 
@@ -202,11 +275,18 @@ def plan_bakes(objects, options, *, progress=None):
         try:
             path = sources.bake_source(obj, options, scene)
             frames = planning.bake_frames(path, options)
-            timing_values = (sources.property_values(obj, options.timing_property, frames)
-                             if options.timing == "CURVE" else None)
+            timing_values = (
+                sources.property_values(obj, options.timing_property, frames) if options.timing == "CURVE" else None
+            )
             rotation_keys = sources.rotation_keys(obj) if options.orientation == "KEYS" else None
-            motion = planning.plan_motion(path, options, frames, timing_values=timing_values,
-                                          rotation_keys=rotation_keys, progress=reporter(n, 0.0, 0.5))
+            motion = planning.plan_motion(
+                path,
+                options,
+                frames,
+                timing_values=timing_values,
+                rotation_keys=rotation_keys,
+                progress=reporter(n, 0.0, 0.5),
+            )
             sources.check_writable(obj, options)
             motions.append((obj, motion, sources.bake_warnings(obj, options)))
         except ValueError as error:
@@ -214,8 +294,11 @@ def plan_bakes(objects, options, *, progress=None):
     plans = []
     for n, (obj, motion, warnings) in enumerate(motions):
         try:
-            parents = (sources.parent_matrices(obj, motion.frames, scene, reporter(n, 0.5, 0.5))
-                       if motion.world_space else None)
+            parents = (
+                sources.parent_matrices(obj, motion.frames, scene, reporter(n, 0.5, 0.5))
+                if motion.world_space
+                else None
+            )
             plans.append(planning.plan_channels(motion, sources.object_state(obj), options, parents, warnings))
         except ValueError as error:
             raise _naming(obj, objects, error) from None
@@ -226,7 +309,7 @@ def bake(objects, options, *, progress=None):
     """:func:`bake_paths` with a :class:`~pathpace.core.options.BakeOptions`."""
     objects = list(objects)
     plans = plan_bakes(objects, options, progress=progress)
-    summaries = [write.write_bake(obj, plan) for obj, plan in zip(objects, plans)]
+    summaries = [write.write_bake(obj, plan) for obj, plan in zip(objects, plans, strict=True)]
     if progress is not None:
         progress(1.0)
     return summaries

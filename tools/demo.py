@@ -29,7 +29,7 @@ KEY_VALUES = np.array([0.0, 1.8, 2.2, -1.5, -1.2, 2.5, 2.0, 0.0])
 
 
 def arguments():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    argv = sys.argv[sys.argv.index("--") + 1 :] if "--" in sys.argv else []
     parser = argparse.ArgumentParser()
     parser.add_argument("--package", required=True)
     parser.add_argument("--out", required=True)
@@ -64,6 +64,7 @@ def keyed_channel(name, z_offset):
 def second_derivative_jumps(fcurve, step=2e-2):
     """Largest jump of d2v/dt2 across an interior key, measured on Blender's own evaluation:
     one-sided second differences, linearly extrapolated to the key from each side (error O(step^2))."""
+
     def d2(center):
         v = [fcurve.evaluate(float(center + k * step)) for k in (-1, 0, 1)]
         return (v[0] - 2 * v[1] + v[2]) / step**2
@@ -82,11 +83,13 @@ def demo_fcurves(out):
 
     t = np.linspace(KEY_FRAMES[0], KEY_FRAMES[-1], 2001)
     rows = []
-    for offset, (label, method, reference) in enumerate([
-        ("Blender auto-clamped", None, None),
-        ("PathPace Catmull-Rom", "CATMULL_ROM", CatmullRom(KEY_VALUES, KEY_FRAMES)),
-        ("PathPace natural cubic", "NATURAL", NaturalCubic(KEY_VALUES, KEY_FRAMES)),
-    ]):
+    for offset, (label, method, reference) in enumerate(
+        [
+            ("Blender auto-clamped", None, None),
+            ("PathPace Catmull-Rom", "CATMULL_ROM", CatmullRom(KEY_VALUES, KEY_FRAMES)),
+            ("PathPace natural cubic", "NATURAL", NaturalCubic(KEY_VALUES, KEY_FRAMES)),
+        ]
+    ):
         obj, fcurve = keyed_channel(label.replace(" ", "_"), 0.5 * offset)
         started = time.perf_counter()
         if method:
@@ -94,15 +97,25 @@ def demo_fcurves(out):
         elapsed = time.perf_counter() - started
         blender_values = np.array([fcurve.evaluate(float(x)) for x in t])
         deviation = float(np.max(np.abs(blender_values - reference.evaluate(t)))) if reference else float("nan")
-        rows.append((label, deviation, second_derivative_jumps(fcurve), blender_values.min(), blender_values.max(),
-                     elapsed * 1e3))
+        rows.append(
+            (
+                label,
+                deviation,
+                second_derivative_jumps(fcurve),
+                blender_values.min(),
+                blender_values.max(),
+                elapsed * 1e3,
+            )
+        )
     print("\nF-curves through 8 keys with uneven spacing (frames 1..61), as Blender evaluates them:")
     print(f"{'method':<24} {'max |Blender - exact|':>22} {'max d2 jump at keys':>20} {'min':>7} {'max':>7} {'ms':>6}")
     for label, deviation, jump, low, high, ms in rows:
         exact = "n/a" if np.isnan(deviation) else f"{deviation:.2e}"
         print(f"{label:<24} {exact:>22} {jump:>20.4f} {low:>7.3f} {high:>7.3f} {ms:>6.2f}")
-    print("(the natural cubic is C2: what is left of its second-derivative jump is float32 noise;\n"
-          " Catmull-Rom and Blender's automatic handles are C1)")
+    print(
+        "(the natural cubic is C2: what is left of its second-derivative jump is float32 noise;\n"
+        " Catmull-Rom and Blender's automatic handles are C1)"
+    )
 
 
 NOTES_FRAMES = np.array([22.0, 40.0, 67.0])
@@ -121,7 +134,8 @@ def keyed_mover(name):
         fcurve = compat.ensure_fcurve(obj, action, "location", index)
         fcurve.keyframe_points.add(3)
         fcurve.keyframe_points.foreach_set(
-            "co", np.column_stack([NOTES_FRAMES, NOTES_POINTS[:, index]]).astype(np.float32).ravel())
+            "co", np.column_stack([NOTES_FRAMES, NOTES_POINTS[:, index]]).astype(np.float32).ravel()
+        )
         fcurve.update()
     return obj
 
@@ -161,8 +175,9 @@ def follow_path_bake(curve_object, timing, frames, path_duration=1000):
     fcurve = compat.ensure_fcurve(data, action, "eval_time", 0, group_name="Path")
     eval_frames = np.arange(frames[0], frames[-1] + 1)
     fcurve.keyframe_points.add(len(eval_frames))
-    fcurve.keyframe_points.foreach_set("co", np.column_stack(
-        [eval_frames, timing.fraction(eval_frames) * path_duration]).astype(np.float32).ravel())
+    fcurve.keyframe_points.foreach_set(
+        "co", np.column_stack([eval_frames, timing.fraction(eval_frames) * path_duration]).astype(np.float32).ravel()
+    )
     fcurve.keyframe_points.foreach_set("interpolation", np.ones(len(eval_frames), dtype=np.int32))
     fcurve.update()
     follower = bpy.data.objects.new("FollowPath", None)
@@ -175,8 +190,15 @@ def follow_path_bake(curve_object, timing, frames, path_duration=1000):
         obj.select_set(obj == follower)
     bpy.context.view_layer.objects.active = follower
     started = time.perf_counter()
-    bpy.ops.nla.bake(frame_start=int(frames[0]), frame_end=int(frames[-1]), step=1, only_selected=True,
-                     visual_keying=True, clear_constraints=True, bake_types={"OBJECT"})
+    bpy.ops.nla.bake(
+        frame_start=int(frames[0]),
+        frame_end=int(frames[-1]),
+        step=1,
+        only_selected=True,
+        visual_keying=True,
+        clear_constraints=True,
+        bake_types={"OBJECT"},
+    )
     elapsed = time.perf_counter() - started
     by_index = {fc.array_index: fc for fc in compat.action_fcurves(follower) if fc.data_path == "location"}
     positions = np.column_stack([sources.evaluate_fcurve(by_index[i], frames) for i in range(3)])
@@ -187,8 +209,8 @@ def demo_notes_example(out):
     from pathpace import api
     from pathpace.blender import compat, sources
     from pathpace.core import bake as planning
-    from pathpace.core.options import BakeOptions
     from pathpace.core.arclength import MotionPath
+    from pathpace.core.options import BakeOptions
     from pathpace.core.timing import Timing
 
     mover = keyed_mover("PathPace")
@@ -213,26 +235,43 @@ def demo_notes_example(out):
 
     exact_steps = steps(exact)
     rows = []
-    for label, positions, seconds in (("PathPace bake_path", ours, pathpace_seconds),
-                                      ("Follow Path + Bake Action", theirs, follow_seconds)):
+    for label, positions, seconds in (
+        ("PathPace bake_path", ours, pathpace_seconds),
+        ("Follow Path + Bake Action", theirs, follow_seconds),
+    ):
         speed = np.gradient(np.concatenate([[0.0], np.cumsum(steps(positions))]), frames)
-        rows.append(dict(label=label, positions=positions, speed=speed, seconds=seconds,
-                         step_error=float(np.max(np.abs(steps(positions) - exact_steps)) / exact_steps.mean()),
-                         position_error=float(np.max(np.linalg.norm(positions - exact, axis=1))),
-                         length=float(np.sum(steps(positions)))))
+        rows.append(
+            dict(
+                label=label,
+                positions=positions,
+                speed=speed,
+                seconds=seconds,
+                step_error=float(np.max(np.abs(steps(positions) - exact_steps)) / exact_steps.mean()),
+                position_error=float(np.max(np.linalg.norm(positions - exact, axis=1))),
+                length=float(np.sum(steps(positions))),
+            )
+        )
     exact_speed = motion.speed(frames)
     print("\nThe notes' example: (-5,0,0) at 22 -> (0,3,0) -> (5,0,0) at 67, at rest at 22, peak at 34, at rest at 67")
-    print(f"exact path length {motion.length:.6f}; exact speed at 22/34/67: "
-          f"{exact_speed[0]:.4f} / {exact_speed[12]:.4f} / {exact_speed[-1]:.4f} units/frame")
-    print(f"{'method':<27} {'length':>9} {'v@22':>7} {'v@34':>7} {'v@67':>7} {'max step err':>13} "
-          f"{'max pos err':>12} {'bake ms':>8}")
+    print(
+        f"exact path length {motion.length:.6f}; exact speed at 22/34/67: "
+        f"{exact_speed[0]:.4f} / {exact_speed[12]:.4f} / {exact_speed[-1]:.4f} units/frame"
+    )
+    print(
+        f"{'method':<27} {'length':>9} {'v@22':>7} {'v@34':>7} {'v@67':>7} {'max step err':>13} "
+        f"{'max pos err':>12} {'bake ms':>8}"
+    )
     for row in rows:
         v = row["speed"]
-        print(f"{row['label']:<27} {row['length']:>9.5f} {v[0]:>7.4f} {v[12]:>7.4f} {v[-1]:>7.4f} "
-              f"{row['step_error']:>12.2e} {row['position_error']:>12.2e} {row['seconds'] * 1e3:>8.1f}")
-    print("(step error: largest per-frame step difference from the exact profile, relative to the mean step;\n"
-          " speeds from the baked keys' per-frame steps, so the ends show a half-frame average;\n"
-          " Follow Path moves along a polygon of resolution_u points per segment, not along the curve)")
+        print(
+            f"{row['label']:<27} {row['length']:>9.5f} {v[0]:>7.4f} {v[12]:>7.4f} {v[-1]:>7.4f} "
+            f"{row['step_error']:>12.2e} {row['position_error']:>12.2e} {row['seconds'] * 1e3:>8.1f}"
+        )
+    print(
+        "(step error: largest per-frame step difference from the exact profile, relative to the mean step;\n"
+        " speeds from the baked keys' per-frame steps, so the ends show a half-frame average;\n"
+        " Follow Path moves along a polygon of resolution_u points per segment, not along the curve)"
+    )
     print(summary.message())
     plot_speed(out / "speed.png", frames, motion, rows)
 
@@ -240,6 +279,7 @@ def demo_notes_example(out):
 def plot_speed(path, frames, motion, rows):
     try:
         import matplotlib
+
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
     except ImportError:
@@ -252,12 +292,13 @@ def plot_speed(path, frames, motion, rows):
     # Chords between consecutive exact positions: what a per-frame step of a perfect bake measures.
     exact_steps = np.linalg.norm(np.diff(motion.position(frames), axis=0), axis=1)
     mids = frames[:-1] + 0.5
-    for row, style in zip(rows, ("o", "x")):
+    for row, style in zip(rows, ("o", "x"), strict=True):
         steps = np.linalg.norm(np.diff(row["positions"], axis=0), axis=1)
         top.plot(frames, np.concatenate([[0.0], np.cumsum(steps)]), style, ms=4, label=row["label"])
         middle.plot(mids, steps, style, ms=4, label=row["label"] + " (step per frame)")
-        bottom.semilogy(mids, np.maximum(np.abs(steps - exact_steps) / exact_steps.mean(), 1e-12), style, ms=4,
-                        label=row["label"])
+        bottom.semilogy(
+            mids, np.maximum(np.abs(steps - exact_steps) / exact_steps.mean(), 1e-12), style, ms=4, label=row["label"]
+        )
     top.set_ylabel("distance along the path")
     middle.set_ylabel("speed (units / frame)")
     bottom.set_ylabel("|step - exact step| / mean step")

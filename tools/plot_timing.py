@@ -29,8 +29,10 @@ def main():
     parser.add_argument("--output", type=Path, default=Path(__file__).resolve().parents[1] / "docs" / "timing.png")
     args = parser.parse_args()
 
-    timings = {f"ease, {shape}": Timing.ease(START, END, accel_end=PEAK, decel_start=PEAK, shape=shape)
-               for shape in EASE_SHAPES}
+    timings = {
+        f"ease, {shape}": Timing.ease(START, END, accel_end=PEAK, decel_start=PEAK, shape=shape)
+        for shape in EASE_SHAPES
+    }
     timings["constant"] = Timing.constant(START, END)
     frames = np.linspace(START - 4, END + 4, 1201)
 
@@ -52,8 +54,9 @@ def main():
     speed_axes.set_ylabel("speed (fraction of the path per frame)")
     speed_axes.set_title("speed: at rest at 22 and 67, peak at 34")
     speed_axes.legend(loc="upper right", fontsize=9)
-    figure.suptitle("Timing.ease(22, 67, accel_end=34, decel_start=34, shape=...) and Timing.constant(22, 67)",
-                    fontsize=11)
+    figure.suptitle(
+        "Timing.ease(22, 67, accel_end=34, decel_start=34, shape=...) and Timing.constant(22, 67)", fontsize=11
+    )
 
     args.output.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(args.output, dpi=110)

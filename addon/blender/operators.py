@@ -7,7 +7,7 @@ from . import compat, properties
 
 
 class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
-    """Make the selected keys' F-curves follow a spline: exact Bezier handles (keys keep frame and value; B-Spline smoothing moves the inner keys onto its curve) or baked samples"""
+    """Make the selected keys' F-curves follow a spline: exact Bezier handles (keys keep frame and value; B-Spline smoothing moves the inner keys onto its curve) or baked samples"""  # noqa: E501 (the tooltip: one line)
 
     bl_idname = "pathpace.interpolate_fcurves"
     bl_label = "Interpolate F-Curves"
@@ -43,7 +43,7 @@ class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
 
 
 class PATHPACE_OT_bake_path(bpy.types.Operator):
-    """Bake the selected objects' motion along a path (their location keys or a curve object) into keys: constant speed or eased, oriented along the path"""
+    """Bake the selected objects' motion along a path (their location keys or a curve object) into keys: constant speed or eased, oriented along the path"""  # noqa: E501 (the tooltip: one line)
 
     bl_idname = "pathpace.bake_path"
     bl_label = "Bake Path Motion"
@@ -51,8 +51,11 @@ class PATHPACE_OT_bake_path(bpy.types.Operator):
     __annotations__ = {
         **properties.bake_path_properties(),
         "objects": bpy.props.StringProperty(
-            name="Objects", default="", options={"SKIP_SAVE"},
-            description="Comma-separated object names to bake (scripts); empty bakes the selected objects"),
+            name="Objects",
+            default="",
+            options={"SKIP_SAVE"},
+            description="Comma-separated object names to bake (scripts); empty bakes the selected objects",
+        ),
     }
 
     @classmethod

@@ -38,8 +38,9 @@ class PATHPACE_PT_view3d_bake(PathPaceSidebar, bpy.types.Panel):
         selected = len(context.selected_objects)
         row = layout.row()
         row.enabled = selected > 0 and context.mode == "OBJECT"
-        operator = row.operator(PATHPACE_OT_bake_path.bl_idname, icon="ANIM",
-                                text=f"Bake {selected} Object{'s' if selected != 1 else ''}")
+        operator = row.operator(
+            PATHPACE_OT_bake_path.bl_idname, icon="ANIM", text=f"Bake {selected} Object{'s' if selected != 1 else ''}"
+        )
         for name in properties.BAKE_PATH_OPTIONS:
             if settings.is_set(name):
                 setattr(operator, name, getattr(settings, name))

@@ -13,6 +13,7 @@ from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, Po
 from ..core import options as tables
 from ..core.options import MIN_STEP, BakeOptions, InterpolateOptions
 
+
 def _texts(rows):
     """{name: (label, description)} from rows (name, label, description)."""
     return {name: (label, description) for name, label, description in rows}
@@ -23,30 +24,45 @@ def _items(table, texts):
     return [(name, *texts[name]) for name in table]
 
 
-INTERPOLATION_METHOD_TEXTS = _texts([
-    ("CATMULL_ROM", "Catmull-Rom", "Local C1 spline through the keys; tangents from the neighbouring keys (tension: Cardinal)"),
-    ("NATURAL", "Natural Cubic", "Global C2 spline through the keys (one tridiagonal solve)"),
-    ("KOCHANEK_BARTELS", "Kochanek-Bartels", "Spline through the keys with tension, continuity and bias"),
-    ("MONOTONE", "Monotone", "Through the keys without overshoot: never leaves the keyed range between two keys"),
-    ("B_SPLINE", "B-Spline", "C2 smoothing approximation: moves the inner keys onto the smoothed curve "
-                             "(first and last key stay)"),
-])
+INTERPOLATION_METHOD_TEXTS = _texts(
+    [
+        (
+            "CATMULL_ROM",
+            "Catmull-Rom",
+            "Local C1 spline through the keys; tangents from the neighbouring keys (tension: Cardinal)",
+        ),
+        ("NATURAL", "Natural Cubic", "Global C2 spline through the keys (one tridiagonal solve)"),
+        ("KOCHANEK_BARTELS", "Kochanek-Bartels", "Spline through the keys with tension, continuity and bias"),
+        ("MONOTONE", "Monotone", "Through the keys without overshoot: never leaves the keyed range between two keys"),
+        (
+            "B_SPLINE",
+            "B-Spline",
+            "C2 smoothing approximation: moves the inner keys onto the smoothed curve (first and last key stay)",
+        ),
+    ]
+)
 INTERPOLATION_METHODS = _items(tables.FCURVE_METHODS, INTERPOLATION_METHOD_TEXTS)
-END_CONDITION_TEXTS = _texts([
-    ("natural", "Natural", "Second derivative zero at the first and last key"),
-    ("clamped", "Clamped", "The slopes of the outer handles at the first and last key (joins the curve outside)"),
-    ("not_a_knot", "Not-a-Knot", "Third derivative continuous at the second and second-to-last key"),
-])
+END_CONDITION_TEXTS = _texts(
+    [
+        ("natural", "Natural", "Second derivative zero at the first and last key"),
+        ("clamped", "Clamped", "The slopes of the outer handles at the first and last key (joins the curve outside)"),
+        ("not_a_knot", "Not-a-Knot", "Third derivative continuous at the second and second-to-last key"),
+    ]
+)
 END_CONDITIONS = _items(tables.FCURVE_END_CONDITIONS, END_CONDITION_TEXTS)
-SCOPE_TEXTS = _texts([
-    ("SELECTED", "Selected Keys", "Every run of two or more consecutive selected keys"),
-    ("ALL", "All Keys", "All keys of each F-curve"),
-])
+SCOPE_TEXTS = _texts(
+    [
+        ("SELECTED", "Selected Keys", "Every run of two or more consecutive selected keys"),
+        ("ALL", "All Keys", "All keys of each F-curve"),
+    ]
+)
 SCOPES = _items(tables.SCOPES, SCOPE_TEXTS)
-OUTPUT_TEXTS = _texts([
-    ("HANDLES", "Exact Handles", "Set Bezier handles so Blender's curve is the spline; keys stay editable"),
-    ("BAKE", "Bake", "Replace the keys by LINEAR samples of the spline every Step frames"),
-])
+OUTPUT_TEXTS = _texts(
+    [
+        ("HANDLES", "Exact Handles", "Set Bezier handles so Blender's curve is the spline; keys stay editable"),
+        ("BAKE", "Bake", "Replace the keys by LINEAR samples of the spline every Step frames"),
+    ]
+)
 OUTPUTS = _items(tables.OUTPUTS, OUTPUT_TEXTS)
 
 
@@ -58,14 +74,34 @@ def interpolate_fcurves_properties():
         "method": EnumProperty(name="Method", items=INTERPOLATION_METHODS, default=d.method),
         "scope": EnumProperty(name="Keys", items=SCOPES, default=d.scope),
         "output": EnumProperty(name="Output", items=OUTPUTS, default=d.output),
-        "step": FloatProperty(name="Step", default=d.step, min=MIN_STEP, soft_max=10.0,
-                              description="Frames between baked samples (subframes allowed)"),
-        "tension": FloatProperty(name="Tension", default=d.tension, soft_min=-1.0, soft_max=1.0,
-                                 description="0 is Catmull-Rom; 1 flattens the tangents"),
-        "continuity": FloatProperty(name="Continuity", default=d.continuity, soft_min=-1.0, soft_max=1.0,
-                                    description="Kochanek-Bartels: corners (-1) to overshooting curves (+1)"),
-        "bias": FloatProperty(name="Bias", default=d.bias, soft_min=-1.0, soft_max=1.0,
-                              description="Kochanek-Bartels: favour the previous (+1) or next (-1) key"),
+        "step": FloatProperty(
+            name="Step",
+            default=d.step,
+            min=MIN_STEP,
+            soft_max=10.0,
+            description="Frames between baked samples (subframes allowed)",
+        ),
+        "tension": FloatProperty(
+            name="Tension",
+            default=d.tension,
+            soft_min=-1.0,
+            soft_max=1.0,
+            description="0 is Catmull-Rom; 1 flattens the tangents",
+        ),
+        "continuity": FloatProperty(
+            name="Continuity",
+            default=d.continuity,
+            soft_min=-1.0,
+            soft_max=1.0,
+            description="Kochanek-Bartels: corners (-1) to overshooting curves (+1)",
+        ),
+        "bias": FloatProperty(
+            name="Bias",
+            default=d.bias,
+            soft_min=-1.0,
+            soft_max=1.0,
+            description="Kochanek-Bartels: favour the previous (+1) or next (-1) key",
+        ),
         "end": EnumProperty(name="Ends", items=END_CONDITIONS, default=d.end),
     }
 
@@ -100,52 +136,66 @@ def copy_options(source, target, names):
         setattr(target, name, getattr(source, name))
 
 
-BAKE_SOURCES_TEXTS = _texts([
-    ("KEYFRAMES", "Keyframes", "The path through the object's own location keys"),
-    ("CURVE", "Curve Object", "A curve object's spline, in world space, evaluated exactly from its control points"),
-])
+BAKE_SOURCES_TEXTS = _texts(
+    [
+        ("KEYFRAMES", "Keyframes", "The path through the object's own location keys"),
+        ("CURVE", "Curve Object", "A curve object's spline, in world space, evaluated exactly from its control points"),
+    ]
+)
 BAKE_SOURCES = _items(tables.SOURCES, BAKE_SOURCES_TEXTS)
-BAKE_INTERPOLATIONS_TEXTS = _texts([
-    ("CATMULL_ROM", "Catmull-Rom", "Local C1 spline through the keyed positions (alpha sets the knots)"),
-    ("NATURAL", "Natural Cubic", "Global C2 spline through the keyed positions"),
-    ("KOCHANEK_BARTELS", "Kochanek-Bartels", "Tension, continuity and bias at the keyed positions"),
-    ("B_SPLINE", "B-Spline", "Smooth C2 approximation guided by the keyed positions (does not pass through them)"),
-    ("LINEAR", "Linear", "Straight segments between the keyed positions"),
-])
+BAKE_INTERPOLATIONS_TEXTS = _texts(
+    [
+        ("CATMULL_ROM", "Catmull-Rom", "Local C1 spline through the keyed positions (alpha sets the knots)"),
+        ("NATURAL", "Natural Cubic", "Global C2 spline through the keyed positions"),
+        ("KOCHANEK_BARTELS", "Kochanek-Bartels", "Tension, continuity and bias at the keyed positions"),
+        ("B_SPLINE", "B-Spline", "Smooth C2 approximation guided by the keyed positions (does not pass through them)"),
+        ("LINEAR", "Linear", "Straight segments between the keyed positions"),
+    ]
+)
 BAKE_INTERPOLATIONS = _items(tables.PATH_INTERPOLATIONS, BAKE_INTERPOLATIONS_TEXTS)
-BAKE_TIMINGS_TEXTS = _texts([
-    ("KEEP", "Keep Key Frames", "Keys stay at their frames; the spline runs in time between them"),
-    ("CONSTANT", "Constant Speed", "Constant speed along the path from start to end frame"),
-    ("EASE", "Ease In/Out", "At rest at the ends, accelerating until Accel End, decelerating from Decel Start"),
-    ("CURVE", "Timing Curve", "A keyed custom property: the fraction of the path covered, or the relative speed"),
-])
+BAKE_TIMINGS_TEXTS = _texts(
+    [
+        ("KEEP", "Keep Key Frames", "Keys stay at their frames; the spline runs in time between them"),
+        ("CONSTANT", "Constant Speed", "Constant speed along the path from start to end frame"),
+        ("EASE", "Ease In/Out", "At rest at the ends, accelerating until Accel End, decelerating from Decel Start"),
+        ("CURVE", "Timing Curve", "A keyed custom property: the fraction of the path covered, or the relative speed"),
+    ]
+)
 BAKE_TIMINGS = _items(tables.TIMINGS, BAKE_TIMINGS_TEXTS)
-TIMING_MODES_TEXTS = _texts([
-    ("FRACTION", "Fraction", "The property is the fraction of the path covered (0 at the start, 1 at the end)"),
-    ("SPEED", "Speed", "The property is a relative speed, scaled so the path is covered from start to end frame"),
-])
+TIMING_MODES_TEXTS = _texts(
+    [
+        ("FRACTION", "Fraction", "The property is the fraction of the path covered (0 at the start, 1 at the end)"),
+        ("SPEED", "Speed", "The property is a relative speed, scaled so the path is covered from start to end frame"),
+    ]
+)
 TIMING_MODES = _items(tables.TIMING_MODES, TIMING_MODES_TEXTS)
-EASE_SHAPES_TEXTS = _texts([
-    ("sine", "Sine", "Sinusoidal acceleration and deceleration"),
-    ("parabolic", "Parabolic", "Constant acceleration, constant deceleration"),
-    ("cubic", "Cubic", "Smoothstep-like ease"),
-    ("quintic", "Quintic", "Smootherstep-like ease, zero acceleration at rest"),
-])
+EASE_SHAPES_TEXTS = _texts(
+    [
+        ("sine", "Sine", "Sinusoidal acceleration and deceleration"),
+        ("parabolic", "Parabolic", "Constant acceleration, constant deceleration"),
+        ("cubic", "Cubic", "Smoothstep-like ease"),
+        ("quintic", "Quintic", "Smootherstep-like ease, zero acceleration at rest"),
+    ]
+)
 EASE_SHAPES = _items(tables.EASE_SHAPES, EASE_SHAPES_TEXTS)
-ORIENTATIONS_TEXTS = _texts([
-    ("NONE", "None", "Leave the rotation channels alone"),
-    ("TANGENT", "Tangent", "Forward axis along the path, up axis toward world up"),
-    ("MINIMAL_TWIST", "Minimal Twist", "Rotation-minimizing frames: no twist about the path"),
-    ("FRENET", "Frenet", "Up axis along the binormal (follows the curvature)"),
-    ("KEYS", "Rotation Keys", "Interpolate the object's own rotation keys with quaternions"),
-])
+ORIENTATIONS_TEXTS = _texts(
+    [
+        ("NONE", "None", "Leave the rotation channels alone"),
+        ("TANGENT", "Tangent", "Forward axis along the path, up axis toward world up"),
+        ("MINIMAL_TWIST", "Minimal Twist", "Rotation-minimizing frames: no twist about the path"),
+        ("FRENET", "Frenet", "Up axis along the binormal (follows the curvature)"),
+        ("KEYS", "Rotation Keys", "Interpolate the object's own rotation keys with quaternions"),
+    ]
+)
 ORIENTATIONS = _items(tables.ORIENTATIONS, ORIENTATIONS_TEXTS)
 AXES = [(axis, axis, f"The object's local {axis} axis") for axis in tables.AXES]
-ROTATION_METHODS_TEXTS = _texts([
-    ("SLERP", "Slerp", "Piecewise spherical linear interpolation"),
-    ("SQUAD", "Squad", "Shoemake's spherical quadrangle: C1 through the keys"),
-    ("CATMULL_ROM", "Catmull-Rom", "Quaternion Catmull-Rom: C1 through the keys"),
-])
+ROTATION_METHODS_TEXTS = _texts(
+    [
+        ("SLERP", "Slerp", "Piecewise spherical linear interpolation"),
+        ("SQUAD", "Squad", "Shoemake's spherical quadrangle: C1 through the keys"),
+        ("CATMULL_ROM", "Catmull-Rom", "Quaternion Catmull-Rom: C1 through the keys"),
+    ]
+)
 ROTATION_METHODS = _items(tables.ROTATION_INTERPOLATIONS, ROTATION_METHODS_TEXTS)
 
 
@@ -158,32 +208,76 @@ def bake_path_properties():
         "curve": StringProperty(name="Curve", default=d["curve"], description="The curve object to follow"),
         "spline_index": IntProperty(name="Spline", default=d["spline_index"], min=0),
         "interpolation": EnumProperty(name="Interpolation", items=BAKE_INTERPOLATIONS, default=d["interpolation"]),
-        "alpha": FloatProperty(name="Alpha", default=d["alpha"], min=0.0, max=1.0,
-                               description="Knot exponent: 0 uniform, 0.5 centripetal, 1 chordal"),
+        "alpha": FloatProperty(
+            name="Alpha",
+            default=d["alpha"],
+            min=0.0,
+            max=1.0,
+            description="Knot exponent: 0 uniform, 0.5 centripetal, 1 chordal",
+        ),
         "tension": FloatProperty(name="Tension", default=d["tension"], soft_min=-1.0, soft_max=1.0),
         "continuity": FloatProperty(name="Continuity", default=d["continuity"], soft_min=-1.0, soft_max=1.0),
         "bias": FloatProperty(name="Bias", default=d["bias"], soft_min=-1.0, soft_max=1.0),
         "timing": EnumProperty(name="Timing", items=BAKE_TIMINGS, default=d["timing"]),
-        "frame_start": FloatProperty(name="Start", options={"SKIP_SAVE"}, default=1.0, description="First baked frame (default: first key, or the scene start)"),
-        "frame_end": FloatProperty(name="End", options={"SKIP_SAVE"}, default=250.0, description="Last baked frame (default: last key, or the scene end)"),
-        "accel_end": FloatProperty(name="Accel End", options={"SKIP_SAVE"}, default=0.0, description="Frame where acceleration ends (default: a third in)"),
-        "decel_start": FloatProperty(name="Decel Start", options={"SKIP_SAVE"}, default=0.0, description="Frame where deceleration starts (default: two thirds in)"),
+        "frame_start": FloatProperty(
+            name="Start",
+            options={"SKIP_SAVE"},
+            default=1.0,
+            description="First baked frame (default: first key, or the scene start)",
+        ),
+        "frame_end": FloatProperty(
+            name="End",
+            options={"SKIP_SAVE"},
+            default=250.0,
+            description="Last baked frame (default: last key, or the scene end)",
+        ),
+        "accel_end": FloatProperty(
+            name="Accel End",
+            options={"SKIP_SAVE"},
+            default=0.0,
+            description="Frame where acceleration ends (default: a third in)",
+        ),
+        "decel_start": FloatProperty(
+            name="Decel Start",
+            options={"SKIP_SAVE"},
+            default=0.0,
+            description="Frame where deceleration starts (default: two thirds in)",
+        ),
         "ease_shape": EnumProperty(name="Shape", items=EASE_SHAPES, default=d["ease_shape"]),
         "timing_property": StringProperty(name="Property", default=d["timing_property"]),
         "timing_mode": EnumProperty(name="Read As", items=TIMING_MODES, default=d["timing_mode"]),
         "orientation": EnumProperty(name="Orientation", items=ORIENTATIONS, default=d["orientation"]),
         "forward_axis": EnumProperty(name="Forward", items=AXES, default=d["forward_axis"]),
         "up_axis": EnumProperty(name="Up", items=AXES, default=d["up_axis"]),
-        "bank": FloatProperty(name="Bank", default=d["bank"], soft_min=0.0, soft_max=100.0,
-                              description="Roll into turns: radians per unit of lateral acceleration (units/frame²)"),
+        "bank": FloatProperty(
+            name="Bank",
+            default=d["bank"],
+            soft_min=0.0,
+            soft_max=100.0,
+            description="Roll into turns: radians per unit of lateral acceleration (units/frame²)",
+        ),
         "max_bank": FloatProperty(name="Max Bank", default=d["max_bank"], min=0.0, max=math.pi / 2, subtype="ANGLE"),
-        "bank_smoothing": FloatProperty(name="Bank Smoothing", default=d["bank_smoothing"], min=0.0,
-                                        description="Window in frames over which the bank angle is smoothed"),
-        "rotation_interpolation": EnumProperty(name="Rotation", items=ROTATION_METHODS, default=d["rotation_interpolation"]),
-        "step": FloatProperty(name="Step", default=d["step"], min=MIN_STEP, soft_max=10.0,
-                              description="Frames between baked keys (subframes allowed)"),
-        "new_action": BoolProperty(name="New Action", default=d["new_action"],
-                                   description="Bake into a copy of the action, keeping the original"),
+        "bank_smoothing": FloatProperty(
+            name="Bank Smoothing",
+            default=d["bank_smoothing"],
+            min=0.0,
+            description="Window in frames over which the bank angle is smoothed",
+        ),
+        "rotation_interpolation": EnumProperty(
+            name="Rotation", items=ROTATION_METHODS, default=d["rotation_interpolation"]
+        ),
+        "step": FloatProperty(
+            name="Step",
+            default=d["step"],
+            min=MIN_STEP,
+            soft_max=10.0,
+            description="Frames between baked keys (subframes allowed)",
+        ),
+        "new_action": BoolProperty(
+            name="New Action",
+            default=d["new_action"],
+            description="Bake into a copy of the action, keeping the original",
+        ),
     }
 
 
@@ -267,10 +361,16 @@ class PATHPACE_PG_bake_settings(bpy.types.PropertyGroup):
 
     __annotations__ = {
         **bake_path_properties(),
-        "use_frame_range": BoolProperty(name="Set Frame Range", default=False,
-                                        description="Bake the given range instead of the keys' (or the scene's) range"),
-        "use_ease_frames": BoolProperty(name="Set Ease Frames", default=False,
-                                        description="Use the given accel end / decel start instead of thirds of the range"),
+        "use_frame_range": BoolProperty(
+            name="Set Frame Range",
+            default=False,
+            description="Bake the given range instead of the keys' (or the scene's) range",
+        ),
+        "use_ease_frames": BoolProperty(
+            name="Set Ease Frames",
+            default=False,
+            description="Use the given accel end / decel start instead of thirds of the range",
+        ),
     }
 
     def is_set(self, name):

@@ -15,11 +15,10 @@ from dataclasses import dataclass
 import bpy
 import numpy as np
 
-from . import compat
 from ..core import keyframes, nurbs, splines
 from ..core.bake import ObjectState, PathSource, RotationKeys
 from ..core.keyframes import Keys
-
+from . import compat
 
 # ---- F-curves ------------------------------------------------------------------------------
 
@@ -62,15 +61,15 @@ def evaluate_fcurve(fcurve, frames):
 
 @dataclass
 class KeyedPath:
-    frames: np.ndarray   # (K,) key frames, strictly increasing
-    points: np.ndarray   # (K, 3) location at each key frame, in the object's parent space
+    frames: np.ndarray  # (K,) key frames, strictly increasing
+    points: np.ndarray  # (K, 3) location at each key frame, in the object's parent space
 
 
 @dataclass
 class CurvePath:
     curve: splines.Curve  # a Bezier chain in world space
     closed: bool
-    kind: str             # 'BEZIER', 'POLY' or 'NURBS'
+    kind: str  # 'BEZIER', 'POLY' or 'NURBS'
 
 
 def _channel_fcurves(obj, data_path, count):
@@ -131,7 +130,9 @@ def path_from_curve(curve_object, spline_index=0):
         raise ValueError(f"the path source must be a curve object, got {kind}{name}")
     splines_ = curve_object.data.splines
     if not 0 <= spline_index < len(splines_):
-        raise ValueError(f"curve '{curve_object.name}' has {len(splines_)} spline(s); spline_index {spline_index} does not exist")
+        raise ValueError(
+            f"curve '{curve_object.name}' has {len(splines_)} spline(s); spline_index {spline_index} does not exist"
+        )
     spline = splines_[spline_index]
     cyclic = bool(spline.use_cyclic_u)
     world = curve_object.matrix_world
@@ -147,7 +148,7 @@ def path_from_curve(curve_object, spline_index=0):
         controls = np.empty((3 * segments + (0 if cyclic else 1), 3))
         controls[0::3] = anchors[: len(controls[0::3])]
         controls[1::3] = right[:segments]
-        controls[2::3] = left[1:segments + 1] if not cyclic else np.roll(left, -1, axis=0)[:segments]
+        controls[2::3] = left[1 : segments + 1] if not cyclic else np.roll(left, -1, axis=0)[:segments]
         curve = splines.Bezier(controls, closed=cyclic)
     elif spline.type in ("POLY", "NURBS"):
         co = _read_vectors(spline.points, "co", 4)
@@ -159,8 +160,14 @@ def path_from_curve(curve_object, spline_index=0):
             a, b = chain[:-1], chain[1:]
             segments = np.stack([a, (2 * a + b) / 3, (a + 2 * b) / 3, b], axis=1)
         else:
-            segments, _ = nurbs.bezier_chain(points, co[:, 3], spline.order_u, endpoint=spline.use_endpoint_u,
-                                             bezier=spline.use_bezier_u, cyclic=cyclic)
+            segments, _ = nurbs.bezier_chain(
+                points,
+                co[:, 3],
+                spline.order_u,
+                endpoint=spline.use_endpoint_u,
+                bezier=spline.use_bezier_u,
+                cyclic=cyclic,
+            )
         controls = np.vstack([segments[:, :3].reshape(-1, 3), segments[-1:, 3]])
         if cyclic:
             controls = controls[:-1]
@@ -185,14 +192,21 @@ def bake_source(obj, options, scene):
         raise ValueError(f"no curve object named {name!r}" if name else "source CURVE needs a curve object (curve=...)")
     if curve_object == obj:
         raise ValueError(f"object '{obj.name}' cannot follow itself")
-    return PathSource(obj.name, curve=path_from_curve(curve_object, int(options.spline_index)).curve,
-                      scene_range=scene_range)
+    return PathSource(
+        obj.name, curve=path_from_curve(curve_object, int(options.spline_index)).curve, scene_range=scene_range
+    )
 
 
 def object_state(obj):
     """The baked object's current transform, as far as its channel values depend on it."""
-    return ObjectState(obj.rotation_mode, tuple(obj.rotation_quaternion), tuple(obj.rotation_euler),
-                       tuple(obj.delta_location), tuple(obj.delta_rotation_quaternion), tuple(obj.delta_rotation_euler))
+    return ObjectState(
+        obj.rotation_mode,
+        tuple(obj.rotation_quaternion),
+        tuple(obj.rotation_euler),
+        tuple(obj.delta_location),
+        tuple(obj.delta_rotation_quaternion),
+        tuple(obj.delta_rotation_euler),
+    )
 
 
 def rotation_keys(obj):
@@ -213,8 +227,10 @@ def property_values(obj, name, frames):
     for fcurve in compat.action_fcurves(obj):
         if fcurve.data_path == data_path:
             return evaluate_fcurve(fcurve, frames)
-    raise ValueError(f"timing CURVE reads the F-curve of the custom property {name!r} of '{obj.name}', "
-                     f"which has none (add the property and key it)")
+    raise ValueError(
+        f"timing CURVE reads the F-curve of the custom property {name!r} of '{obj.name}', "
+        f"which has none (add the property and key it)"
+    )
 
 
 def check_writable(obj, options):
@@ -224,7 +240,9 @@ def check_writable(obj, options):
     paths = {"location"}
     if options.orientation != "NONE":
         paths.add(object_state(obj).rotation_path)
-    locked = [f"{fc.data_path}[{fc.array_index}]" for fc in compat.action_fcurves(obj) if fc.data_path in paths and fc.lock]
+    locked = [
+        f"{fc.data_path}[{fc.array_index}]" for fc in compat.action_fcurves(obj) if fc.data_path in paths and fc.lock
+    ]
     if locked:
         raise ValueError(f"F-curve(s) {', '.join(locked)} of '{obj.name}' are locked; unlock them to bake")
 

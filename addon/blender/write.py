@@ -6,8 +6,8 @@ per-key Python loop for values) and finished bake plans. Handle types go through
 import bpy
 import numpy as np
 
-from . import compat
 from ..core import keyframes
+from . import compat
 from .sources import read_keys
 
 
@@ -63,7 +63,9 @@ def replace_range(fcurve, frames, values, frame_start, frame_end, *, keep_ends=F
         # Automatic handles of the end keys follow their neighbours, which the bake replaced:
         # freeze them where they are (FREE), so the segments beyond keep their exact shape.
         ends = np.zeros(kept + count, dtype=bool)
-        ends[:kept] = (np.abs(co[:kept, 0] - frame_start) <= FRAME_MATCH) | (np.abs(co[:kept, 0] - frame_end) <= FRAME_MATCH)
+        ends[:kept] = (np.abs(co[:kept, 0] - frame_start) <= FRAME_MATCH) | (
+            np.abs(co[:kept, 0] - frame_end) <= FRAME_MATCH
+        )
         compat.set_handle_types(fcurve, ends, "FREE")
     for attribute in ("handle_left", "handle_right"):
         handles = np.empty(2 * (kept + count), dtype=np.float32)

@@ -16,7 +16,6 @@ Nothing here imports bpy; the tests run it under plain pytest.
 
 import math
 from dataclasses import dataclass, field
-from typing import Optional
 
 import numpy as np
 
@@ -25,8 +24,20 @@ from .arclength import ArcLength, MotionPath
 from .options import MAX_BAKED_FRAMES, BakeOptions
 from .timing import Timing
 
-__all__ = ["PathSource", "ObjectState", "RotationKeys", "Motion", "BakePlan", "BakeSummary", "path_curve",
-           "frame_range", "bake_frames", "plan_motion", "plan_channels", "plan"]
+__all__ = [
+    "PathSource",
+    "ObjectState",
+    "RotationKeys",
+    "Motion",
+    "BakePlan",
+    "BakeSummary",
+    "path_curve",
+    "frame_range",
+    "bake_frames",
+    "plan_motion",
+    "plan_channels",
+    "plan",
+]
 
 
 # ---- inputs (read from Blender by pathpace.blender.sources) ---------------------------------
@@ -43,9 +54,9 @@ class PathSource:
     """
 
     name: str
-    key_frames: Optional[np.ndarray] = None
-    key_points: Optional[np.ndarray] = None
-    curve: Optional[object] = None
+    key_frames: np.ndarray | None = None
+    key_points: np.ndarray | None = None
+    curve: object | None = None
     scene_range: tuple = (1.0, 250.0)
 
     @property
@@ -69,7 +80,7 @@ class ObjectState:
 
     rotation_mode: str = "XYZ"
     rotation_quaternion: tuple = (1.0, 0.0, 0.0, 0.0)  # the sign the baked quaternions continue
-    rotation_euler: tuple = (0.0, 0.0, 0.0)            # the angles baked Euler angles stay near
+    rotation_euler: tuple = (0.0, 0.0, 0.0)  # the angles baked Euler angles stay near
     delta_location: tuple = (0.0, 0.0, 0.0)
     delta_rotation_quaternion: tuple = (1.0, 0.0, 0.0, 0.0)
     delta_rotation_euler: tuple = (0.0, 0.0, 0.0)
@@ -77,7 +88,8 @@ class ObjectState:
     @property
     def rotation_path(self):
         return {"QUATERNION": "rotation_quaternion", "AXIS_ANGLE": "rotation_axis_angle"}.get(
-            self.rotation_mode, "rotation_euler")
+            self.rotation_mode, "rotation_euler"
+        )
 
     def delta_rotation(self):
         """The delta rotation D of Blender's basis rotation D @ R (axis-angle has no delta)."""
@@ -85,8 +97,9 @@ class ObjectState:
             return transforms.normalized(np.array([self.delta_rotation_quaternion], dtype=np.float64))[0]
         if self.rotation_mode == "AXIS_ANGLE":
             return np.array([1.0, 0.0, 0.0, 0.0])
-        return transforms.euler_to_quaternions(np.array([self.delta_rotation_euler], dtype=np.float64),
-                                               self.rotation_mode)[0]
+        return transforms.euler_to_quaternions(
+            np.array([self.delta_rotation_euler], dtype=np.float64), self.rotation_mode
+        )[0]
 
 
 # ---- results -------------------------------------------------------------------------------
@@ -98,8 +111,8 @@ class BakeSummary:
 
     object: str
     frames: np.ndarray
-    length: float             # path length, scene units
-    peak_speed: float         # units per frame
+    length: float  # path length, scene units
+    peak_speed: float  # units per frame
     peak_frame: float
     keys_written: int = 0
     channels: list = field(default_factory=list)
@@ -119,9 +132,11 @@ class BakeSummary:
         return self.frame_end - self.frame_start
 
     def message(self):
-        return (f"{self.object}: path {self.length:.4g} units over {self.duration:g} frames "
-                f"({self.frame_start:g}-{self.frame_end:g}), peak speed {self.peak_speed:.4g}/frame at "
-                f"{self.peak_frame:g}, {self.keys_written} keys written")
+        return (
+            f"{self.object}: path {self.length:.4g} units over {self.duration:g} frames "
+            f"({self.frame_start:g}-{self.frame_end:g}), peak speed {self.peak_speed:.4g}/frame at "
+            f"{self.peak_frame:g}, {self.keys_written} keys written"
+        )
 
 
 @dataclass
@@ -130,10 +145,10 @@ class Motion:
 
     name: str
     frames: np.ndarray
-    positions: np.ndarray                 # (F, 3): world space (CURVE) or the keys' space
-    path_rotations: Optional[np.ndarray]  # (F, 4) orientation along the path, same space; or None
-    key_rotations: Optional[RotationKeys]  # orientation KEYS: the interpolated channel values
-    speeds: np.ndarray                    # (F,) units per frame
+    positions: np.ndarray  # (F, 3): world space (CURVE) or the keys' space
+    path_rotations: np.ndarray | None  # (F, 4) orientation along the path, same space; or None
+    key_rotations: RotationKeys | None  # orientation KEYS: the interpolated channel values
+    speeds: np.ndarray  # (F,) units per frame
     length: float
     world_space: bool
 
@@ -143,7 +158,7 @@ class BakePlan:
     """What ``pathpace.blender.write.write_bake`` writes: channel values at ``frames``."""
 
     frames: np.ndarray
-    channels: dict            # data_path -> (F, k) values, in the object's basis space
+    channels: dict  # data_path -> (F, k) values, in the object's basis space
     new_action: bool
     summary: BakeSummary
 
@@ -176,15 +191,17 @@ def path_curve(points, times, options):
     if method == "KOCHANEK_BARTELS":
         if times is None:
             knots = {"alpha": options.alpha}
-        return splines.KochanekBartels(points, **knots, tension=options.tension, continuity=options.continuity,
-                                       bias=options.bias)
+        return splines.KochanekBartels(
+            points, **knots, tension=options.tension, continuity=options.continuity, bias=options.bias
+        )
     if method == "NATURAL":
         return splines.NaturalCubic(points, times if times is not None else _alpha_knots(points, options.alpha))
     if method == "LINEAR":
         knots = times if times is not None else _alpha_knots(points, 1.0)
         a, b = points[:-1], points[1:]
-        controls = np.vstack([np.stack([a, (2 * a + b) / 3, (a + 2 * b) / 3], axis=1).reshape(-1, points.shape[1]),
-                              points[-1:]])
+        controls = np.vstack(
+            [np.stack([a, (2 * a + b) / 3, (a + 2 * b) / 3], axis=1).reshape(-1, points.shape[1]), points[-1:]]
+        )
         return splines.Bezier(controls, knots)
     return splines.BSpline(points)  # B_SPLINE (BakeOptions refuses it with timing KEEP)
 
@@ -223,7 +240,9 @@ def bake_frames(source, options):
     step = float(options.step)
     count = int(math.floor((end - start) / step + 1e-9)) + 1
     if count > MAX_BAKED_FRAMES:
-        raise ValueError(f"{count} frames to bake from {start:g} to {end:g} at step {step:g}; at most {MAX_BAKED_FRAMES}")
+        raise ValueError(
+            f"{count} frames to bake from {start:g} to {end:g} at step {step:g}; at most {MAX_BAKED_FRAMES}"
+        )
     return keyframes.sample_frames(start, end, step)
 
 
@@ -233,10 +252,13 @@ def _timing(options, frames, timing_values):
     if options.timing == "CONSTANT":
         return Timing.constant(start, end), None
     if options.timing == "EASE":
-        return Timing.ease(start, end, accel_end=options.accel_end, decel_start=options.decel_start,
-                           shape=options.ease_shape), None
+        return Timing.ease(
+            start, end, accel_end=options.accel_end, decel_start=options.decel_start, shape=options.ease_shape
+        ), None
     if timing_values is None:
-        raise ValueError(f"timing CURVE needs the values of the property {options.timing_property!r} at the baked frames")
+        raise ValueError(
+            f"timing CURVE needs the values of the property {options.timing_property!r} at the baked frames"
+        )
     values = np.asarray(timing_values, dtype=np.float64)
     name = options.timing_property
     if options.timing_mode == "SPEED":
@@ -247,8 +269,10 @@ def _timing(options, frames, timing_values):
     outside = (values < -1e-6) | (values > 1 + 1e-6)
     if np.any(outside):
         bad = int(np.argmax(outside))
-        raise ValueError(f"fraction property {name!r} is {values[bad]:g} at frame {frames[bad]:g}; "
-                         "it must stay within 0 (path start) and 1 (path end)")
+        raise ValueError(
+            f"fraction property {name!r} is {values[bad]:g} at frame {frames[bad]:g}; "
+            "it must stay within 0 (path start) and 1 (path end)"
+        )
     return None, np.clip(values, 0.0, 1.0)
 
 
@@ -291,23 +315,33 @@ def plan_motion(source, options, frames, *, timing_values=None, rotation_keys=No
     if options.orientation == "KEYS":
         if rotation_keys is None or len(rotation_keys.frames) < 2:
             count = 0 if rotation_keys is None else len(rotation_keys.frames)
-            raise ValueError(f"orientation KEYS needs rotation keys on at least 2 frames of '{source.name}', has {count}")
-        spline = rotations.RotationSpline(_key_quaternions(rotation_keys), rotation_keys.frames,
-                                          method=options.rotation_interpolation.lower())
+            raise ValueError(
+                f"orientation KEYS needs rotation keys on at least 2 frames of '{source.name}', has {count}"
+            )
+        spline = rotations.RotationSpline(
+            _key_quaternions(rotation_keys), rotation_keys.frames, method=options.rotation_interpolation.lower()
+        )
         key_rotations = spline.evaluate(frames)
     elif options.orientation != "NONE":
         path_rotations = rotations.path_frames(
-            motion if motion is not None else curve, frames if motion is not None else parameters,
-            mode=options.orientation.lower(), forward=options.forward_axis, up=options.up_axis,
-            bank=float(options.bank), max_bank=float(options.max_bank), bank_smoothing=float(options.bank_smoothing))
+            motion if motion is not None else curve,
+            frames if motion is not None else parameters,
+            mode=options.orientation.lower(),
+            forward=options.forward_axis,
+            up=options.up_axis,
+            bank=float(options.bank),
+            max_bank=float(options.max_bank),
+            bank_smoothing=float(options.bank_smoothing),
+        )
     report(0.8)
     if motion is not None:
         speeds = motion.speed(frames)
     else:
         speeds = np.linalg.norm(np.gradient(positions, frames, axis=0), axis=1)
     report(1.0)
-    return Motion(source.name, frames, positions, path_rotations, key_rotations, speeds, float(arc.length),
-                  source.world_space)
+    return Motion(
+        source.name, frames, positions, path_rotations, key_rotations, speeds, float(arc.length), source.world_space
+    )
 
 
 # ---- channel values ------------------------------------------------------------------------
@@ -350,10 +384,15 @@ def plan_channels(motion, state, options, parent_matrices=None, warnings=()):
     if rotations_ is not None:
         channels.update(_rotation_channels(state, rotations_))
     peak = int(np.argmax(motion.speeds))
-    summary = BakeSummary(motion.name, motion.frames, motion.length, float(motion.speeds[peak]),
-                          float(motion.frames[peak]),
-                          channels=[f"{path}[{i}]" for path, values in channels.items() for i in range(values.shape[1])],
-                          warnings=list(warnings))
+    summary = BakeSummary(
+        motion.name,
+        motion.frames,
+        motion.length,
+        float(motion.speeds[peak]),
+        float(motion.frames[peak]),
+        channels=[f"{path}[{i}]" for path, values in channels.items() for i in range(values.shape[1])],
+        warnings=list(warnings),
+    )
     return BakePlan(motion.frames, channels, bool(options.new_action), summary)
 
 

@@ -15,7 +15,6 @@ and the handles are its exact 2-D Bezier control points. Phantom points reflecte
 """
 
 from dataclasses import dataclass, field
-from typing import Optional
 
 import numpy as np
 
@@ -47,8 +46,8 @@ class Keys:
     co: np.ndarray
     handle_left: np.ndarray
     handle_right: np.ndarray
-    select: Optional[np.ndarray] = None         # (K,) bool: the key's control point is selected
-    interpolation: Optional[np.ndarray] = None  # (K,) int32 Keyframe.interpolation enum index
+    select: np.ndarray | None = None  # (K,) bool: the key's control point is selected
+    interpolation: np.ndarray | None = None  # (K,) int32 Keyframe.interpolation enum index
 
     @property
     def frames(self):
@@ -62,8 +61,9 @@ class Keys:
         return len(self.co)
 
 
-def channel_curve(method, frames, values, *, tension=0.0, continuity=0.0, bias=0.0, end="natural",
-                  start_slope=None, end_slope=None):
+def channel_curve(
+    method, frames, values, *, tension=0.0, continuity=0.0, bias=0.0, end="natural", start_slope=None, end_slope=None
+):
     """The 1-D curve of an interpolating ``method`` through keys (frames strictly increasing).
 
     ``end`` (NATURAL): "natural", "clamped" (first derivatives ``start_slope``/``end_slope`` in
@@ -99,7 +99,7 @@ def stretches(mask, minimum=2):
     edges = np.flatnonzero(padded[1:] != padded[:-1])
     starts, stops = edges[::2], edges[1::2] - 1
     keep = (stops - starts + 1) >= minimum
-    return list(zip(starts[keep].tolist(), stops[keep].tolist()))
+    return list(zip(starts[keep].tolist(), stops[keep].tolist(), strict=True))
 
 
 def exact_handles(curve):
@@ -157,8 +157,13 @@ def sample_stretch(method, frames, values, sample_frames, **options):
     if method == "B_SPLINE":
         keys = stretch_as_bezier(method, frames, values)
         k = np.clip(np.searchsorted(keys.co[:, 0], sample_frames, side="right") - 1, 0, len(keys.co) - 2)
-        return solve_bezier_frames(keys.co[k], keys.handle_right[k], keys.handle_left[k + 1], keys.co[k + 1],
-                                   np.asarray(sample_frames, dtype=np.float64))
+        return solve_bezier_frames(
+            keys.co[k],
+            keys.handle_right[k],
+            keys.handle_left[k + 1],
+            keys.co[k + 1],
+            np.asarray(sample_frames, dtype=np.float64),
+        )
     return channel_curve(method, frames, values, **options).evaluate(np.asarray(sample_frames, dtype=np.float64))
 
 
@@ -175,8 +180,10 @@ def sample_frames(first, last, step):
     """
     resolution = FLOAT32_FRAME_SPACINGS * float(np.spacing(np.float32(max(abs(first), abs(last)))))
     if step < resolution:
-        raise ValueError(f"step {step:g} is below what float32 key frames can hold near frame "
-                         f"{max(abs(first), abs(last)):g} (at least {resolution:.3g})")
+        raise ValueError(
+            f"step {step:g} is below what float32 key frames can hold near frame "
+            f"{max(abs(first), abs(last)):g} (at least {resolution:.3g})"
+        )
     count = int(np.floor((last - first) / step + 1e-9)) + 1
     frames = first + step * np.arange(count)
     if last - frames[-1] <= SAMPLE_END_MATCH:
@@ -227,8 +234,10 @@ def evaluate_keys(keys, frames, *, linear_extrapolation=False):
     n = len(co)
     values = np.empty_like(frames)
     before, after = frames <= co[0, 0], frames >= co[-1, 0]
-    for side, endpoint, neighbour, handle in ((before, 0, 1, keys.handle_left[0]),
-                                              (after, n - 1, n - 2, keys.handle_right[-1])):
+    for side, endpoint, neighbour, handle in (
+        (before, 0, 1, keys.handle_left[0]),
+        (after, n - 1, n - 2, keys.handle_right[-1]),
+    ):
         slope = _extrapolation_slope(keys, linear_extrapolation, endpoint, neighbour, handle)
         values[side] = co[endpoint, 1] + slope * (frames[side] - co[endpoint, 0])
     inside = ~(before | after)
@@ -241,7 +250,8 @@ def evaluate_keys(keys, frames, *, linear_extrapolation=False):
     result = np.where(mode == INTERPOLATION_CONSTANT, k1[:, 1], 0.0)
     linear = mode == INTERPOLATION_LINEAR
     result[linear] = k1[linear, 1] + (k2[linear, 1] - k1[linear, 1]) * (t[linear] - k1[linear, 0]) / (
-        k2[linear, 0] - k1[linear, 0])
+        k2[linear, 0] - k1[linear, 0]
+    )
     bezier = mode == INTERPOLATION_BEZIER
     if bezier.any():
         kb = k[bezier]
@@ -290,20 +300,22 @@ def plan_interpolation(keys, options):
     runs = stretches(mask)
     if not runs:
         return None
-    keys = Keys(keys.co.copy(), keys.handle_left.copy(), keys.handle_right.copy(), keys.select,
-                keys.interpolation.copy())
+    keys = Keys(
+        keys.co.copy(), keys.handle_left.copy(), keys.handle_right.copy(), keys.select, keys.interpolation.copy()
+    )
     plan = FCurvePlan(keys, np.zeros(len(keys), dtype=bool))
     method = options.method
-    curve_options = dict(tension=options.tension, continuity=options.continuity, bias=options.bias,
-                         end=options.end)
+    curve_options = dict(tension=options.tension, continuity=options.continuity, bias=options.bias, end=options.end)
     for first, last in runs:
         span = slice(first, last + 1)
         frames, values = keys.frames[span], keys.values[span]
         run_options = dict(curve_options)
         if method == "NATURAL" and options.end == "clamped":
             # Clamped ends take the slopes of the stretch's outer handles: it joins the curve outside.
-            run_options.update(start_slope=_outer_slope(keys.co[first], keys.handle_left[first]),
-                               end_slope=_outer_slope(keys.co[last], keys.handle_right[last]))
+            run_options.update(
+                start_slope=_outer_slope(keys.co[first], keys.handle_left[first]),
+                end_slope=_outer_slope(keys.co[last], keys.handle_right[last]),
+            )
         try:
             if options.output == "BAKE":
                 sample = sample_frames(frames[0], frames[-1], float(options.step))
@@ -314,8 +326,7 @@ def plan_interpolation(keys, options):
             raise ValueError(f"keys {first}..{last}: {error}") from None
         keys.co[span] = stretch.co
         keys.handle_right[first:last] = stretch.handle_right[:-1]
-        keys.handle_left[first + 1:last + 1] = stretch.handle_left[1:]
+        keys.handle_left[first + 1 : last + 1] = stretch.handle_left[1:]
         keys.interpolation[first:last] = INTERPOLATION_BEZIER
         plan.changed[span] = True
     return plan
-

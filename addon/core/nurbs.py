@@ -18,8 +18,10 @@ RATIONAL_WEIGHT_TOLERANCE = 1e-9
 
 _SAMPLE_U = np.array([0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0])
 # Rows: Bernstein basis of degree 3 at the sample parameters; its inverse maps samples to controls.
-_BERNSTEIN = np.stack([(1 - _SAMPLE_U) ** 3, 3 * _SAMPLE_U * (1 - _SAMPLE_U) ** 2,
-                       3 * _SAMPLE_U**2 * (1 - _SAMPLE_U), _SAMPLE_U**3], axis=1)
+_BERNSTEIN = np.stack(
+    [(1 - _SAMPLE_U) ** 3, 3 * _SAMPLE_U * (1 - _SAMPLE_U) ** 2, 3 * _SAMPLE_U**2 * (1 - _SAMPLE_U), _SAMPLE_U**3],
+    axis=1,
+)
 _SAMPLES_TO_CONTROLS = np.linalg.inv(_BERNSTEIN)
 
 
@@ -62,13 +64,15 @@ def validate(point_count, order, *, endpoint=False, bezier=False, cyclic=False):
         elif not endpoint and point_count <= order:
             needed = order + 1 - point_count
         if needed:
-            raise ValueError(f"this NURBS spline (order {order}, Bezier knots, {point_count} points) needs {needed} "
-                             f"more point(s); Blender does not draw it either")
+            raise ValueError(
+                f"this NURBS spline (order {order}, Bezier knots, {point_count} points) needs {needed} "
+                f"more point(s); Blender does not draw it either"
+            )
 
 
 def _de_boor(knots, controls, degree, span, u):
     """Points of the B-spline at parameters u (all in knot span ``span``), shape (len(u), D)."""
-    d = np.repeat(controls[span - degree:span + 1][None, :, :], len(u), axis=0)
+    d = np.repeat(controls[span - degree : span + 1][None, :, :], len(u), axis=0)
     for r in range(1, degree + 1):
         for j in range(degree, r - 1, -1):
             i = span - degree + j
@@ -92,7 +96,9 @@ def bezier_chain(points, weights, order, *, endpoint=False, bezier=False, cyclic
         raise ValueError(f"NURBS order {order} is not a cubic (orders 2 to 4 are exact); lower the spline's order")
     if np.any(np.abs(weights - 1.0) > RATIONAL_WEIGHT_TOLERANCE):
         bad = int(np.argmax(np.abs(weights - 1.0) > RATIONAL_WEIGHT_TOLERANCE))
-        raise ValueError(f"rational NURBS are not supported: point {bad} has weight {weights[bad]:g} (weights must be 1)")
+        raise ValueError(
+            f"rational NURBS are not supported: point {bad} has weight {weights[bad]:g} (weights must be 1)"
+        )
     degree = order - 1
     controls = np.vstack([points, points[:degree]]) if cyclic else points
     knots = blender_knots(n, order, endpoint=endpoint, bezier=bezier, cyclic=cyclic)

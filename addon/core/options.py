@@ -11,7 +11,6 @@ below it validate their numeric inputs themselves.
 
 import math
 from dataclasses import dataclass, fields
-from typing import Optional
 
 from .rotations import AXES, FRAME_MODES, ROTATION_METHODS
 from .splines import END_CONDITIONS
@@ -71,10 +70,10 @@ class BakeOptions:
     continuity: float = 0.0
     bias: float = 0.0
     timing: str = "CONSTANT"
-    frame_start: Optional[float] = None
-    frame_end: Optional[float] = None
-    accel_end: Optional[float] = None
-    decel_start: Optional[float] = None
+    frame_start: float | None = None
+    frame_end: float | None = None
+    accel_end: float | None = None
+    decel_start: float | None = None
     ease_shape: str = "sine"
     timing_property: str = "pathpace_timing"
     timing_mode: str = "FRACTION"
@@ -89,18 +88,30 @@ class BakeOptions:
     new_action: bool = False
 
     def __post_init__(self):
-        _check_choices(self, {"source": SOURCES, "interpolation": PATH_INTERPOLATIONS, "timing": TIMINGS,
-                              "timing_mode": TIMING_MODES, "ease_shape": EASE_SHAPES, "orientation": ORIENTATIONS,
-                              "forward_axis": AXES, "up_axis": AXES,
-                              "rotation_interpolation": ROTATION_INTERPOLATIONS})
+        _check_choices(
+            self,
+            {
+                "source": SOURCES,
+                "interpolation": PATH_INTERPOLATIONS,
+                "timing": TIMINGS,
+                "timing_mode": TIMING_MODES,
+                "ease_shape": EASE_SHAPES,
+                "orientation": ORIENTATIONS,
+                "forward_axis": AXES,
+                "up_axis": AXES,
+                "rotation_interpolation": ROTATION_INTERPOLATIONS,
+            },
+        )
         if self.forward_axis.lstrip("-") == self.up_axis.lstrip("-"):
             raise ValueError(f"forward_axis {self.forward_axis} and up_axis {self.up_axis} must be different axes")
         check_step(self.step)
         if self.source == "CURVE" and self.timing == "KEEP":
             raise ValueError("timing KEEP keeps key frames, but a curve object has none: use CONSTANT, EASE or CURVE")
         if self.interpolation == "B_SPLINE" and self.timing == "KEEP" and self.source == "KEYFRAMES":
-            raise ValueError("B_SPLINE approximates the keys (it does not pass through them), so it cannot keep "
-                             "their frames: use timing CONSTANT, EASE or CURVE")
+            raise ValueError(
+                "B_SPLINE approximates the keys (it does not pass through them), so it cannot keep "
+                "their frames: use timing CONSTANT, EASE or CURVE"
+            )
 
     @classmethod
     def names(cls):
@@ -121,8 +132,9 @@ class InterpolateOptions:
     end: str = "natural"
 
     def __post_init__(self):
-        _check_choices(self, {"method": FCURVE_METHODS, "scope": SCOPES, "output": OUTPUTS,
-                              "end": FCURVE_END_CONDITIONS})
+        _check_choices(
+            self, {"method": FCURVE_METHODS, "scope": SCOPES, "output": OUTPUTS, "end": FCURVE_END_CONDITIONS}
+        )
         if self.output == "BAKE":
             check_step(self.step)
 

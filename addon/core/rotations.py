@@ -82,13 +82,16 @@ def slerp(q0, q1, t):
     a, b = _quaternions(q0, "q0"), _quaternions(q1, "q1")
     u = np.asarray(t, dtype=np.float64)
     shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], u.shape)
-    out = _native.slerp(_rows(a, shape, 4), _rows(b, shape, 4), np.ascontiguousarray(np.broadcast_to(u, shape).reshape(-1)))
+    out = _native.slerp(
+        _rows(a, shape, 4), _rows(b, shape, 4), np.ascontiguousarray(np.broadcast_to(u, shape).reshape(-1))
+    )
     return out.reshape(shape + (4,))
 
 
 def rotate(q, v):
     """``q v q⁻¹``: vectors v (..., 3) rotated by quaternions q (..., 4) (w, x, y, z), normalized
-    first; broadcast together, result (..., 3). Same as scipy's ``Rotation.from_quat(q[..., [1, 2, 3, 0]]).apply(v)``."""
+    first; broadcast together, result (..., 3). Same as scipy's
+    ``Rotation.from_quat(q[..., [1, 2, 3, 0]]).apply(v)``."""
     a, x = _quaternions(q, "q"), _vectors(v, "v")
     shape = np.broadcast_shapes(a.shape[:-1], x.shape[:-1])
     return _native.rotate(_rows(a, shape, 4), _rows(x, shape, 3)).reshape(shape + (3,))
@@ -159,8 +162,14 @@ class RotationSpline:
     def __init__(self, quaternions, times=None, *, method="slerp", closed=False, tension=0.0, continuity=0.0, bias=0.0):
         keys = np.ascontiguousarray(quaternions, dtype=np.float64)
         self._native = _native.RotationSpline(
-            keys, None if times is None else np.ascontiguousarray(times, dtype=np.float64), method=str(method),
-            closed=bool(closed), tension=float(tension), continuity=float(continuity), bias=float(bias))
+            keys,
+            None if times is None else np.ascontiguousarray(times, dtype=np.float64),
+            method=str(method),
+            closed=bool(closed),
+            tension=float(tension),
+            continuity=float(continuity),
+            bias=float(bias),
+        )
 
     @property
     def native(self):
@@ -238,8 +247,10 @@ class RotationSpline:
 
     def __repr__(self):
         t0, t1 = self.domain
-        return (f"<RotationSpline {self.method} keys={len(self.keys)} domain=[{t0:g}, {t1:g}]"
-                f" total_angle={self.total_angle:.6g}{' closed' if self.closed else ''}>")
+        return (
+            f"<RotationSpline {self.method} keys={len(self.keys)} domain=[{t0:g}, {t1:g}]"
+            f" total_angle={self.total_angle:.6g}{' closed' if self.closed else ''}>"
+        )
 
 
 class RetimedRotation:
@@ -278,13 +289,25 @@ def _native_path(path):
     MotionPath (from a core.arclength.MotionPath); raw native objects pass through."""
     native = getattr(path, "native", path)
     if not isinstance(native, (_native.PiecewiseCubic, _native.MotionPath)):
-        raise TypeError(f"path must be a pathpace.core.splines curve or a pathpace.core.arclength.MotionPath, "
-                        f"got {type(path).__name__}")
+        raise TypeError(
+            f"path must be a pathpace.core.splines curve or a pathpace.core.arclength.MotionPath, "
+            f"got {type(path).__name__}"
+        )
     return native
 
 
-def path_frames(path, t, *, mode="tangent", forward="Y", up="Z", world_up=(0.0, 0.0, 1.0), bank=0.0,
-                max_bank=math.radians(45.0), bank_smoothing=0.0):
+def path_frames(
+    path,
+    t,
+    *,
+    mode="tangent",
+    forward="Y",
+    up="Z",
+    world_up=(0.0, 0.0, 1.0),
+    bank=0.0,
+    max_bank=math.radians(45.0),
+    bank_smoothing=0.0,
+):
     """Orientations for an object following ``path``: quaternions (w, x, y, z), shape t.shape + (4,).
 
     ``path``: a 3-D curve (a :class:`pathpace.core.splines.Curve`, or its native
@@ -324,7 +347,15 @@ def path_frames(path, t, *, mode="tangent", forward="Y", up="Z", world_up=(0.0, 
     never moves, and non-finite values; TypeError for a path of another type.
     """
     t = np.asarray(t, dtype=np.float64)
-    q = _native.path_frames(_native_path(path), np.ascontiguousarray(t.reshape(-1)), mode=str(mode),
-                            forward=str(forward), up=str(up), world_up=np.ascontiguousarray(world_up, dtype=np.float64),
-                            bank=float(bank), max_bank=float(max_bank), bank_smoothing=float(bank_smoothing))
+    q = _native.path_frames(
+        _native_path(path),
+        np.ascontiguousarray(t.reshape(-1)),
+        mode=str(mode),
+        forward=str(forward),
+        up=str(up),
+        world_up=np.ascontiguousarray(world_up, dtype=np.float64),
+        bank=float(bank),
+        max_bank=float(max_bank),
+        bank_smoothing=float(bank_smoothing),
+    )
     return q.reshape(t.shape + (4,))

@@ -22,8 +22,20 @@ import numpy as np
 
 from .. import _native
 
-__all__ = ["EXTRAPOLATIONS", "END_CONDITIONS", "MONOTONE_METHODS", "Curve", "CatmullRom", "NaturalCubic", "Hermite", "KochanekBartels", "Bezier", "BSpline", "MonotoneCubic",
-           "bezier_point"]
+__all__ = [
+    "EXTRAPOLATIONS",
+    "END_CONDITIONS",
+    "MONOTONE_METHODS",
+    "Curve",
+    "CatmullRom",
+    "NaturalCubic",
+    "Hermite",
+    "KochanekBartels",
+    "Bezier",
+    "BSpline",
+    "MonotoneCubic",
+    "bezier_point",
+]
 
 #: Names of :attr:`Curve.extrapolation`, :class:`NaturalCubic` ``end`` and :class:`MonotoneCubic`
 #: ``method``, in the native tables' order.
@@ -154,7 +166,9 @@ class CatmullRom(Curve):
 
     def __init__(self, points, times=None, *, alpha=None, tension=0.0, closed=False, extrapolation=None):
         array, scalar = _as_points(points)
-        cubic = _native.catmull_rom(array, _as_times(times), alpha=_as_alpha(alpha), tension=float(tension), closed=bool(closed))
+        cubic = _native.catmull_rom(
+            array, _as_times(times), alpha=_as_alpha(alpha), tension=float(tension), closed=bool(closed)
+        )
         super().__init__(cubic, scalar, extrapolation)
 
 
@@ -169,15 +183,30 @@ class NaturalCubic(Curve):
 
     __slots__ = ()
 
-    def __init__(self, points, times=None, *, end="natural", start_tangent=None, end_tangent=None, closed=False,
-                 extrapolation=None):
+    def __init__(
+        self,
+        points,
+        times=None,
+        *,
+        end="natural",
+        start_tangent=None,
+        end_tangent=None,
+        closed=False,
+        extrapolation=None,
+    ):
         array, scalar = _as_points(points)
 
         def tangent(value):
             return None if value is None else np.atleast_1d(np.asarray(value, dtype=np.float64))
 
-        cubic = _native.natural_cubic(array, _as_times(times), end=str(end), start_tangent=tangent(start_tangent),
-                                      end_tangent=tangent(end_tangent), closed=bool(closed))
+        cubic = _native.natural_cubic(
+            array,
+            _as_times(times),
+            end=str(end),
+            start_tangent=tangent(start_tangent),
+            end_tangent=tangent(end_tangent),
+            closed=bool(closed),
+        )
         super().__init__(cubic, scalar, extrapolation)
 
 
@@ -217,12 +246,19 @@ class KochanekBartels(Curve):
 
     __slots__ = ()
 
-    def __init__(self, points, times=None, *, tension=0.0, continuity=0.0, bias=0.0, alpha=None, closed=False,
-                 extrapolation=None):
+    def __init__(
+        self, points, times=None, *, tension=0.0, continuity=0.0, bias=0.0, alpha=None, closed=False, extrapolation=None
+    ):
         array, scalar = _as_points(points)
-        cubic = _native.kochanek_bartels(array, _as_times(times), tension=_as_per_key(tension),
-                                         continuity=_as_per_key(continuity), bias=_as_per_key(bias),
-                                         alpha=_as_alpha(alpha), closed=bool(closed))
+        cubic = _native.kochanek_bartels(
+            array,
+            _as_times(times),
+            tension=_as_per_key(tension),
+            continuity=_as_per_key(continuity),
+            bias=_as_per_key(bias),
+            alpha=_as_alpha(alpha),
+            closed=bool(closed),
+        )
         super().__init__(cubic, scalar, extrapolation)
 
 

@@ -76,10 +76,15 @@ class Timing:
         start) / 3`` (a third of the span per ramp); when only one is given, the other's default
         is moved to meet it if it would otherwise cross it.
         """
-        return cls(_native.Timing.ease(float(start), float(end),
-                                       accel_end=None if accel_end is None else float(accel_end),
-                                       decel_start=None if decel_start is None else float(decel_start),
-                                       shape=shape))
+        return cls(
+            _native.Timing.ease(
+                float(start),
+                float(end),
+                accel_end=None if accel_end is None else float(accel_end),
+                decel_start=None if decel_start is None else float(decel_start),
+                shape=shape,
+            )
+        )
 
     @classmethod
     def from_keys(cls, frames, fractions):

@@ -19,7 +19,7 @@ def _rows(values, shape):
     """values as a C-contiguous float64 array of rows of `shape`, e.g. (4,) -> (N, 4); a trailing
     shape that does not match is reported by the native call."""
     array = _float_array(values)
-    if array.shape[array.ndim - len(shape):] != shape:
+    if array.shape[array.ndim - len(shape) :] != shape:
         return array  # the native call reports the shape it received
     return array.reshape((-1,) + shape)
 
@@ -82,5 +82,6 @@ def world_to_parent_space(positions, quaternions, parent_matrices):
     mirror, on the local X axis (local Y and Z stay as close to the world pose as possible). The
     result is sign-continuous. Returns (positions (M, 3), quaternions (M, 4)).
     """
-    return _native.world_to_parent_space(_rows(positions, (3,)), _rows(quaternions, (4,)),
-                                         _float_array(parent_matrices))
+    return _native.world_to_parent_space(
+        _rows(positions, (3,)), _rows(quaternions, (4,)), _float_array(parent_matrices)
+    )

@@ -68,9 +68,8 @@ py::array_t<double> motion_sample(const MotionPath& path, const py::object& fram
   // Scalar quantities drop the trailing axis; vector ones keep (D,) even for D = 1.
   const bool vector = quantity == MotionQuantity::Position || quantity == MotionQuantity::Velocity ||
                       quantity == MotionQuantity::Acceleration;
-  return bulk(frames, vector ? path.width(quantity) : 0, [&](const double* in, std::size_t n, double* out) {
-    path.sample_many(in, n, quantity, out);
-  });
+  return bulk(frames, vector ? path.width(quantity) : 0,
+              [&](const double* in, std::size_t n, double* out) { path.sample_many(in, n, quantity, out); });
 }
 
 }  // namespace
@@ -97,9 +96,10 @@ Parameters t are in the curve's knot units, distances in the points' units; floa
 The lecture notes' table: `samples` equal parameter steps, cumulative chord lengths (forward
 differencing), linear interpolation both ways. Error O(1/samples^2); length is biased low.
 )doc");
-  table.def(py::init<PiecewiseCubic, std::size_t>(), py::arg("curve"), py::arg("samples"),
-            py::call_guard<py::gil_scoped_release>(),
-            "samples >= 1 parameter steps over the whole domain; the GIL is released. ValueError for zero length.")
+  table
+      .def(py::init<PiecewiseCubic, std::size_t>(), py::arg("curve"), py::arg("samples"),
+           py::call_guard<py::gil_scoped_release>(),
+           "samples >= 1 parameter steps over the whole domain; the GIL is released. ValueError for zero length.")
       .def_property_readonly("samples", &ArcLengthTable::samples, "Number of parameter steps.")
       .def_property_readonly(
           "parameters", [](const ArcLengthTable& t) { return to_array(t.parameters()); },

@@ -152,7 +152,8 @@ void bind_rotation(py::module_& m) {
         }
         return array_from_vecs(out);
       },
-      py::arg("q"), py::arg("v"), "Row-wise q v q^-1: q (N, 4) (w, x, y, z), normalized first; v (N, 3). Returns (N, 3).");
+      py::arg("q"), py::arg("v"),
+      "Row-wise q v q^-1: q (N, 4) (w, x, y, z), normalized first; v (N, 3). Returns (N, 3).");
 
   m.def(
       "compose",
@@ -171,8 +172,7 @@ void bind_rotation(py::module_& m) {
       "Row-wise product q p (the rotation p, then q): q, p (N, 4) (w, x, y, z), normalized first. Returns (N, 4).");
 
   m.def(
-      "normalized",
-      [](const DoubleArray& q) { return array_from_quats(unit_quats_from_array(q, "quaternions")); },
+      "normalized", [](const DoubleArray& q) { return array_from_quats(unit_quats_from_array(q, "quaternions")); },
       py::arg("quaternions"),
       "Unit copies of quaternions (N, 4) (w, x, y, z); ValueError naming quaternions[i] for NaN/Inf or zero norm.");
 
@@ -249,7 +249,8 @@ void bind_rotation(py::module_& m) {
           out[i] = axis_angle_to_quaternion(d[4 * i], Vec3(d[4 * i + 1], d[4 * i + 2], d[4 * i + 3]));
         return array_from_quats(out);
       },
-      py::arg("axis_angle"), "Unit quaternions (N, 4) of axis-angle rows (angle, x, y, z); a zero axis gives the identity.");
+      py::arg("axis_angle"),
+      "Unit quaternions (N, 4) of axis-angle rows (angle, x, y, z); a zero axis gives the identity.");
 
   m.def(
       "world_to_parent_space",
@@ -298,7 +299,8 @@ Methods: 'slerp' (C0), 'squad' and 'catmull_rom' (C1 in t, also for uneven times
       .def(
           "angular_velocity",
           [](const RotationSpline& s, const py::object& t) {
-            return bulk(t, 3, [&](const double* in, std::size_t n, double* out) { s.angular_velocity_many(in, n, out); });
+            return bulk(t, 3,
+                        [&](const double* in, std::size_t n, double* out) { s.angular_velocity_many(in, n, out); });
           },
           py::arg("t"), "World-frame angular velocity 2 vec(q' q*) at t, radians per unit t: S -> S + (3,).")
       .def(
@@ -310,20 +312,25 @@ Methods: 'slerp' (C0), 'squad' and 'catmull_rom' (C1 in t, also for uneven times
       .def(
           "parameter_at_angle",
           [](const RotationSpline& s, const py::object& a) {
-            return bulk(a, 0, [&](const double* in, std::size_t n, double* out) { s.parameter_at_angle_many(in, n, out); });
+            return bulk(a, 0,
+                        [&](const double* in, std::size_t n, double* out) { s.parameter_at_angle_many(in, n, out); });
           },
           py::arg("angle"), "Parameter t at which the accumulated angle reaches `angle` (radians), shape of angle.")
-      .def_property_readonly("total_angle", &RotationSpline::total_angle, "Accumulated angle over the domain (radians).")
+      .def_property_readonly("total_angle", &RotationSpline::total_angle,
+                             "Accumulated angle over the domain (radians).")
       .def_property_readonly(
           "knots", [](const RotationSpline& s) { return py::array_t<double>(s.knots().size(), s.knots().data()); },
           "Key times, shape (S + 1,), float64.")
-      .def_property_readonly("domain", [](const RotationSpline& s) { return py::make_tuple(s.t_begin(), s.t_end()); },
-                             "(t_first, t_last).")
-      .def_property_readonly("keys", [](const RotationSpline& s) { return array_from_quats(s.keys()); },
-                             "The keys as used: normalized, sign-continuous, (N, 4) (w, x, y, z).")
+      .def_property_readonly(
+          "domain", [](const RotationSpline& s) { return py::make_tuple(s.t_begin(), s.t_end()); },
+          "(t_first, t_last).")
+      .def_property_readonly(
+          "keys", [](const RotationSpline& s) { return array_from_quats(s.keys()); },
+          "The keys as used: normalized, sign-continuous, (N, 4) (w, x, y, z).")
       .def_property_readonly("closed", &RotationSpline::closed)
       .def_property_readonly("segment_count", &RotationSpline::segment_count)
-      .def_property_readonly("method", [](const RotationSpline& s) { return rotation_method_name(s.options().method); });
+      .def_property_readonly("method",
+                             [](const RotationSpline& s) { return rotation_method_name(s.options().method); });
 
   m.def(
       "path_frames",

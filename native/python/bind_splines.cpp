@@ -86,8 +86,7 @@ Every PathPace spline is one of these; evaluation, derivatives and Bezier export
   m.def(
       "natural_cubic",
       [](const DoubleArray& points, const std::optional<DoubleArray>& times, const std::string& end,
-         const std::optional<DoubleArray>& start_tangent, const std::optional<DoubleArray>& end_tangent,
-         bool closed) {
+         const std::optional<DoubleArray>& start_tangent, const std::optional<DoubleArray>& end_tangent, bool closed) {
         const PointArray p = points_from_array(points);
         NaturalCubicOptions options;
         options.end = parse_end_condition(end);

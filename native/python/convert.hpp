@@ -2,12 +2,12 @@
 // std::invalid_argument (Python ValueError) naming the argument and the shape received.
 #pragma once
 
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
 
 #include "pathpace/cubic.hpp"
 #include "pathpace/errors.hpp"

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "pathpace/errors.hpp"
 
@@ -14,8 +13,8 @@ namespace {
 
 void require_tolerance(double tolerance) {
   if (!(tolerance >= kMinimumArcLengthTolerance && tolerance <= kMaximumArcLengthTolerance))
-    fail("arc-length tolerance must lie in [", kMinimumArcLengthTolerance, ", ", kMaximumArcLengthTolerance,
-         "], got ", tolerance);
+    fail("arc-length tolerance must lie in [", kMinimumArcLengthTolerance, ", ", kMaximumArcLengthTolerance, "], got ",
+         tolerance);
 }
 
 void require_positive_length(double length, const char* what) {

@@ -11,20 +11,23 @@ PiecewiseCubic bezier_path(const std::vector<Point>& controls, int dimension,
   const std::size_t n = controls.size();
   if (closed) {
     if (n < 3 || n % 3 != 0)
-      fail("a closed Bezier path needs 3k control points (anchor, right handle, left handle, ...; the last is the "
-           "first anchor's left handle), k >= 1, got ",
-           n);
+      fail(
+          "a closed Bezier path needs 3k control points (anchor, right handle, left handle, ...; the last is the "
+          "first anchor's left handle), k >= 1, got ",
+          n);
   } else if (n < 4 || n % 3 != 1) {
-    fail("an open Bezier path needs 3k + 1 control points (anchor, right handle, left handle, anchor, ...), "
-         "k >= 1, got ",
-         n);
+    fail(
+        "an open Bezier path needs 3k + 1 control points (anchor, right handle, left handle, anchor, ...), "
+        "k >= 1, got ",
+        n);
   }
   require_finite_points(controls, dimension, "control_points");
   const std::size_t segment_count = closed ? n / 3 : (n - 1) / 3;
   if (times) {
     if (times->size() != segment_count + 1)
-      fail("times must have ", segment_count + 1, " entries (one per anchor", closed ? ", plus the time back at the first" : "",
-           ") for ", segment_count, " Bezier segments, got ", times->size());
+      fail("times must have ", segment_count + 1, " entries (one per anchor",
+           closed ? ", plus the time back at the first" : "", ") for ", segment_count, " Bezier segments, got ",
+           times->size());
     require_strictly_increasing(*times, "times");
   }
   std::vector<double> knots = times ? *times : uniform_knots(segment_count);
@@ -51,7 +54,8 @@ std::vector<Point> hodograph(std::vector<Point> controls, int derivative) {
   for (int d = 0; d < derivative; ++d) {
     const std::size_t degree = controls.size() - 1;
     if (degree == 0) return {Point(0.0)};
-    for (std::size_t i = 0; i < degree; ++i) controls[i] = static_cast<double>(degree) * (controls[i + 1] - controls[i]);
+    for (std::size_t i = 0; i < degree; ++i)
+      controls[i] = static_cast<double>(degree) * (controls[i + 1] - controls[i]);
     controls.pop_back();
   }
   return controls;

@@ -28,7 +28,8 @@ std::vector<Point> catmull_rom_tangents(const std::vector<Point>& points, const 
   // Closed: every key, the neighbours across the seam included; open: the interior keys.
   for (std::size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i) {
     const KeyNeighbours k = key_neighbours(knots, n, i, closed);
-    tangents[i] = barry_goldman_tangent(points[k.previous], points[i], points[k.next], k.t_previous, knots[i], k.t_next);
+    tangents[i] =
+        barry_goldman_tangent(points[k.previous], points[i], points[k.next], k.t_previous, knots[i], k.t_next);
   }
   return tangents;
 }
@@ -36,7 +37,8 @@ std::vector<Point> catmull_rom_tangents(const std::vector<Point>& points, const 
 PiecewiseCubic catmull_rom(const std::vector<Point>& points, int dimension,
                            const std::optional<std::vector<double>>& times, const CatmullRomOptions& options) {
   require_dimension(dimension);
-  require_point_count(points.size(), options.closed ? 3 : 2, options.closed ? "a closed Catmull-Rom curve" : "a Catmull-Rom curve");
+  require_point_count(points.size(), options.closed ? 3 : 2,
+                      options.closed ? "a closed Catmull-Rom curve" : "a Catmull-Rom curve");
   require_finite_points(points, dimension, "points");
   require_finite(options.tension, "tension");
   const std::vector<double> knots = resolve_knots(points, times, options.alpha, options.closed);

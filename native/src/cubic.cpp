@@ -8,7 +8,9 @@
 
 namespace pathpace {
 
-Extrapolation parse_extrapolation(const std::string& name) { return parse_named(name, kExtrapolationNames, "extrapolation"); }
+Extrapolation parse_extrapolation(const std::string& name) {
+  return parse_named(name, kExtrapolationNames, "extrapolation");
+}
 
 const char* extrapolation_name(Extrapolation mode) { return name_of(mode, kExtrapolationNames); }
 

@@ -1,7 +1,6 @@
 #include "pathpace/euler.hpp"
 
 #include <cmath>
-
 #include <glm/gtc/constants.hpp>
 #include <glm/mat3x3.hpp>
 

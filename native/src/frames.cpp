@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
@@ -18,7 +17,8 @@ Vec3 checked_world_up(const Vec3& world_up) {
   for (int d = 0; d < 3; ++d)
     if (!std::isfinite(world_up[d])) fail("world_up[", d, "] must be finite, got ", world_up[d]);
   const double length = glm::length(world_up);
-  if (!(length > 0.0)) fail("world_up must be a nonzero vector, got (", world_up.x, ", ", world_up.y, ", ", world_up.z, ")");
+  if (!(length > 0.0))
+    fail("world_up must be a nonzero vector, got (", world_up.x, ", ", world_up.y, ", ", world_up.z, ")");
   return world_up / length;
 }
 
@@ -88,12 +88,18 @@ const char* axis_name(Axis axis) { return name_of(axis, kAxisNames); }
 
 Vec3 axis_vector(Axis axis) {
   switch (axis) {
-    case Axis::X: return Vec3(1, 0, 0);
-    case Axis::NegativeX: return Vec3(-1, 0, 0);
-    case Axis::Y: return Vec3(0, 1, 0);
-    case Axis::NegativeY: return Vec3(0, -1, 0);
-    case Axis::Z: return Vec3(0, 0, 1);
-    case Axis::NegativeZ: return Vec3(0, 0, -1);
+    case Axis::X:
+      return Vec3(1, 0, 0);
+    case Axis::NegativeX:
+      return Vec3(-1, 0, 0);
+    case Axis::Y:
+      return Vec3(0, 1, 0);
+    case Axis::NegativeY:
+      return Vec3(0, -1, 0);
+    case Axis::Z:
+      return Vec3(0, 0, 1);
+    case Axis::NegativeZ:
+      return Vec3(0, 0, -1);
   }
   return Vec3(0, 1, 0);  // unreachable for a valid enum
 }
@@ -176,8 +182,8 @@ Vec3 double_reflection(const Vec3& x0, const Vec3& t0, const Vec3& r0, const Vec
   return up_from_reference(r1, t1);
 }
 
-FrameVectors minimal_twist_frames(const std::vector<Vec3>& positions, const std::vector<Vec3>& d1,
-                                  const Vec3& world_up, bool closed, double* twist_per_length) {
+FrameVectors minimal_twist_frames(const std::vector<Vec3>& positions, const std::vector<Vec3>& d1, const Vec3& world_up,
+                                  bool closed, double* twist_per_length) {
   if (twist_per_length) *twist_per_length = 0.0;
   require_same_count(positions.size(), d1.size(), "positions", "first derivatives");
   for (std::size_t i = 0; i < positions.size(); ++i)
@@ -187,7 +193,8 @@ FrameVectors minimal_twist_frames(const std::vector<Vec3>& positions, const std:
   const auto& T = frames.forward;
   auto& r = frames.up;
   const std::size_t m = T.size();
-  for (std::size_t i = 0; i + 1 < m; ++i) r[i + 1] = double_reflection(positions[i], T[i], r[i], positions[i + 1], T[i + 1]);
+  for (std::size_t i = 0; i + 1 < m; ++i)
+    r[i + 1] = double_reflection(positions[i], T[i], r[i], positions[i + 1], T[i + 1]);
   if (closed && m > 1) {
     double extent = 0.0;
     for (const auto& p : positions) extent = std::max(extent, glm::length(p - positions[0]));
@@ -272,16 +279,18 @@ FrameVectors frenet_frames(const std::vector<Vec3>& d1, const std::vector<Vec3>&
 FrameVectors path_frame_vectors(FrameMode mode, const std::vector<Vec3>& positions, const std::vector<Vec3>& d1,
                                 const std::vector<Vec3>& d2, const Vec3& world_up, bool closed) {
   switch (mode) {
-    case FrameMode::Tangent: return tangent_frames(d1, world_up);
-    case FrameMode::MinimalTwist: return minimal_twist_frames(positions, d1, world_up, closed);
-    case FrameMode::Frenet: return frenet_frames(d1, d2, world_up);
+    case FrameMode::Tangent:
+      return tangent_frames(d1, world_up);
+    case FrameMode::MinimalTwist:
+      return minimal_twist_frames(positions, d1, world_up, closed);
+    case FrameMode::Frenet:
+      return frenet_frames(d1, d2, world_up);
   }
   return tangent_frames(d1, world_up);
 }
 
 std::vector<double> bank_angles(const std::vector<Vec3>& d1, const std::vector<Vec3>& d2,
-                                const std::vector<double>& speeds, const Vec3& world_up, double bank,
-                                double max_bank) {
+                                const std::vector<double>& speeds, const Vec3& world_up, double bank, double max_bank) {
   require_same_count(d1.size(), d2.size(), "first derivatives", "second derivatives");
   require_same_count(d1.size(), speeds.size(), "first derivatives", "speeds");
   require_finite(bank, "bank");
@@ -312,8 +321,7 @@ std::vector<double> smooth_samples(const std::vector<double>& t, const std::vect
   if (width == 0.0 || m < 2) return values;
   // Quadrature weight of each sample: half the span to its neighbours.
   std::vector<double> share(m);
-  for (std::size_t j = 0; j < m; ++j)
-    share[j] = 0.5 * (t[std::min(j + 1, m - 1)] - t[j == 0 ? 0 : j - 1]);
+  for (std::size_t j = 0; j < m; ++j) share[j] = 0.5 * (t[std::min(j + 1, m - 1)] - t[j == 0 ? 0 : j - 1]);
   const double half = 0.5 * width, sigma = width / 6.0;
   std::vector<double> smoothed(m);
   std::size_t lo = 0, hi = 0;  // window [lo, hi) of samples within +-half of t[i]
@@ -339,8 +347,7 @@ std::vector<Quat> frame_orientations(const FrameVectors& frames, const std::vect
                                      const Vec3& forward_axis, const Vec3& up_axis) {
   require_same_count(frames.forward.size(), frames.up.size(), "forward vectors", "up vectors");
   require_same_count(frames.forward.size(), roll.size(), "frames", "roll angles");
-  if (std::abs(glm::dot(forward_axis, up_axis)) > 1e-12)
-    fail("forward and up axes must be orthogonal");
+  if (std::abs(glm::dot(forward_axis, up_axis)) > 1e-12) fail("forward and up axes must be orthogonal");
   const Vec3 f = glm::normalize(forward_axis), u = glm::normalize(up_axis), s = glm::cross(f, u);
   const std::size_t m = roll.size();
   std::vector<Quat> q(m);

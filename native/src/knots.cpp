@@ -1,7 +1,6 @@
 #include "pathpace/knots.hpp"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "pathpace/errors.hpp"
@@ -27,8 +26,8 @@ std::vector<double> knots_from_alpha(const std::vector<Point>& points, double al
 std::vector<double> checked_times(const std::vector<double>& times, std::size_t point_count, bool closed) {
   const std::size_t expected = closed ? point_count + 1 : point_count;
   if (times.size() != expected)
-    fail("times must have ", expected, " entries for ", point_count, " points", closed ? " on a closed curve (one more: the time back at the first point)" : "",
-         ", got ", times.size());
+    fail("times must have ", expected, " entries for ", point_count, " points",
+         closed ? " on a closed curve (one more: the time back at the first point)" : "", ", got ", times.size());
   require_strictly_increasing(times, "times");
   return times;
 }

@@ -25,11 +25,13 @@ std::vector<double> per_key(const std::vector<double>& values, std::size_t point
 void tcb_tangents(const Point& p_prev, const Point& p, const Point& p_next, double t_prev, double t, double t_next,
                   double tension, double continuity, double bias, Point& incoming, Point& outgoing) {
   const double h_in = t - t_prev, h_out = t_next - t;
-  const Point weighted_in = (h_out / (h_in + h_out)) * ((p - p_prev) / h_in);     // w_in v_in
-  const Point weighted_out = (h_in / (h_in + h_out)) * ((p_next - p) / h_out);   // w_out v_out
+  const Point weighted_in = (h_out / (h_in + h_out)) * ((p - p_prev) / h_in);   // w_in v_in
+  const Point weighted_out = (h_in / (h_in + h_out)) * ((p_next - p) / h_out);  // w_out v_out
   const double scale = 1.0 - tension;
-  outgoing = scale * ((1.0 + bias) * (1.0 + continuity) * weighted_in + (1.0 - bias) * (1.0 - continuity) * weighted_out);
-  incoming = scale * ((1.0 + bias) * (1.0 - continuity) * weighted_in + (1.0 - bias) * (1.0 + continuity) * weighted_out);
+  outgoing =
+      scale * ((1.0 + bias) * (1.0 + continuity) * weighted_in + (1.0 - bias) * (1.0 - continuity) * weighted_out);
+  incoming =
+      scale * ((1.0 + bias) * (1.0 - continuity) * weighted_in + (1.0 - bias) * (1.0 + continuity) * weighted_out);
 }
 
 }  // namespace

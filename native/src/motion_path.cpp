@@ -1,7 +1,6 @@
 #include "pathpace/motion_path.hpp"
 
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "pathpace/errors.hpp"
@@ -80,7 +79,9 @@ void MotionPath::sample_many(const double* frames, std::size_t count, MotionQuan
     const MotionSample s = sample(frames[i], hint);
     double* row = out + i * static_cast<std::size_t>(w);
     switch (quantity) {
-      case MotionQuantity::Parameter: row[0] = s.parameter; break;
+      case MotionQuantity::Parameter:
+        row[0] = s.parameter;
+        break;
       case MotionQuantity::Position:
         for (int d = 0; d < w; ++d) row[d] = s.position[d];
         break;
@@ -90,7 +91,8 @@ void MotionPath::sample_many(const double* frames, std::size_t count, MotionQuan
       case MotionQuantity::Acceleration:
         for (int d = 0; d < w; ++d) row[d] = s.acceleration[d];
         break;
-      default: break;
+      default:
+        break;
     }
   }
 }

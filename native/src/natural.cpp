@@ -10,7 +10,9 @@
 
 namespace pathpace {
 
-EndCondition parse_end_condition(const std::string& name) { return parse_named(name, kEndConditionNames, "end condition"); }
+EndCondition parse_end_condition(const std::string& name) {
+  return parse_named(name, kEndConditionNames, "end condition");
+}
 
 namespace {
 
@@ -39,12 +41,14 @@ PiecewiseCubic natural_cubic(const std::vector<Point>& points, int dimension,
                              const std::optional<std::vector<double>>& times, const NaturalCubicOptions& options) {
   require_dimension(dimension);
   const bool closed = options.closed;
-  require_point_count(points.size(), closed ? 3 : 2, closed ? "a closed natural cubic spline" : "a natural cubic spline");
+  require_point_count(points.size(), closed ? 3 : 2,
+                      closed ? "a closed natural cubic spline" : "a natural cubic spline");
   require_finite_points(points, dimension, "points");
   if (options.end != EndCondition::Clamped && (options.start_tangent || options.end_tangent)) {
     const bool start = options.start_tangent.has_value();
-    fail(start ? "start_tangent" : "end_tangent", " applies to end='clamped' only, got ", start ? "start_tangent" : "end_tangent",
-         " = ", point_string(start ? *options.start_tangent : *options.end_tangent, dimension), " with end='",
+    fail(start ? "start_tangent" : "end_tangent", " applies to end='clamped' only, got ",
+         start ? "start_tangent" : "end_tangent", " = ",
+         point_string(start ? *options.start_tangent : *options.end_tangent, dimension), " with end='",
          name_of(options.end, kEndConditionNames), "'");
   }
   if (closed && options.end == EndCondition::Clamped)
@@ -122,8 +126,8 @@ PiecewiseCubic natural_cubic(const std::vector<Point>& points, int dimension,
       diagonal[0] = a + 1.0 / (h[0] * h[1]);
       upper[0] = a - b + 2.0 * (1.0 / h[0] + 1.0 / h[1]) / h[1];
       rhs[0] = 2.0 * (a * slope[0] - b * slope[1]) + rhs[1] / h[1];
-      // Mirror image at t_{n-2}: (m_{n-3} + m_{n-2} - 2 d_{n-3}) / h_{n-3}^2 = (m_{n-2} + m_{n-1} - 2 d_{n-2}) / h_{n-2}^2,
-      // with m_{n-3} cancelled by (1/h_{n-3}) x (row n-2).
+      // Mirror image at t_{n-2}: (m_{n-3} + m_{n-2} - 2 d_{n-3}) / h_{n-3}^2 = (m_{n-2} + m_{n-1} - 2 d_{n-2}) /
+      // h_{n-2}^2, with m_{n-3} cancelled by (1/h_{n-3}) x (row n-2).
       const std::size_t last = n - 1;
       const double hp = h[n - 3], hl = h[n - 2];
       const double c = 1.0 / (hp * hp), e = 1.0 / (hl * hl);

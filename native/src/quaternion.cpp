@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -153,7 +152,9 @@ void make_sign_continuous(Quat* q, std::size_t count) {
     if (glm::dot(q[i - 1], q[i]) < 0.0) q[i] = -q[i];
 }
 
-void make_sign_continuous(std::vector<Quat>& quaternions) { make_sign_continuous(quaternions.data(), quaternions.size()); }
+void make_sign_continuous(std::vector<Quat>& quaternions) {
+  make_sign_continuous(quaternions.data(), quaternions.size());
+}
 
 glm::dmat3 quaternion_to_matrix(const Quat& q) { return glm::mat3_cast(q); }
 
@@ -238,7 +239,8 @@ void world_to_parent_space(const std::vector<glm::dmat4>& parents, std::vector<V
       const glm::dmat4& p = parents[parents.size() > 1 ? i : 0];
       for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
-          if (!std::isfinite(p[c][r])) fail("parent matrix [", i, "] entry [", r, "][", c, "] must be finite, got ", p[c][r]);
+          if (!std::isfinite(p[c][r]))
+            fail("parent matrix [", i, "] entry [", r, "][", c, "] must be finite, got ", p[c][r]);
       if (glm::determinant(glm::dmat3(p)) == 0.0) fail("parent matrix [", i, "] is singular (a zero scale)");
       inverse = glm::inverse(p);
     }

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
+#include <limits>
 
 #include "pathpace/errors.hpp"
 #include "pathpace/knots.hpp"
@@ -26,9 +25,7 @@ RotationMethod parse_rotation_method(const std::string& name) {
   return parse_named(name, kRotationMethodNames, "rotation method");
 }
 
-const char* rotation_method_name(RotationMethod method) {
-  return name_of(method, kRotationMethodNames);
-}
+const char* rotation_method_name(RotationMethod method) { return name_of(method, kRotationMethodNames); }
 
 struct RotationSpline::Jet {
   Quat q, dq;  // unit quaternion and dq/dt
@@ -39,8 +36,7 @@ RotationSpline::RotationSpline(const std::vector<Quat>& keys, const std::optiona
     : options_(options) {
   const bool closed = options.closed;
   const RotationMethod method = options.method;
-  if (keys.size() < 2)
-    fail("a rotation spline needs at least 2 quaternions, got ", keys.size());
+  if (keys.size() < 2) fail("a rotation spline needs at least 2 quaternions, got ", keys.size());
   require_kb_parameter(options.tension, "tension");
   require_kb_parameter(options.continuity, "continuity");
   require_kb_parameter(options.bias, "bias");

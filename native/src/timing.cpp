@@ -20,8 +20,8 @@ void require_span(double start, double end) {
 
 void require_keys(const std::vector<double>& frames, const std::vector<double>& values, const char* values_name) {
   if (frames.size() != values.size())
-    fail("frames and ", values_name, " must have the same length, got ", frames.size(), " frames and ",
-         values.size(), " ", values_name);
+    fail("frames and ", values_name, " must have the same length, got ", frames.size(), " frames and ", values.size(),
+         " ", values_name);
   if (frames.size() < 2) fail("a keyed timing needs at least 2 keys, got ", frames.size());
   require_strictly_increasing(frames, "frames");
   for (std::size_t i = 0; i < values.size(); ++i)
@@ -64,17 +64,14 @@ double ramp_distance(EaseShape shape) { return shape == EaseShape::Sine ? 2.0 / 
 
 void require_in_span(double frame, double start, double end, const char* name) {
   require_finite(frame, name);
-  if (frame < start || frame > end)
-    fail(name, " must lie in [start, end] = [", start, ", ", end, "], got ", frame);
+  if (frame < start || frame > end) fail(name, " must lie in [start, end] = [", start, ", ", end, "], got ", frame);
 }
 
 }  // namespace
 
 EaseShape parse_ease_shape(const std::string& name) { return parse_named(name, kEaseShapeNames, "ease shape"); }
 
-const char* ease_shape_name(EaseShape shape) {
-  return name_of(shape, kEaseShapeNames);
-}
+const char* ease_shape_name(EaseShape shape) { return name_of(shape, kEaseShapeNames); }
 
 namespace {
 
@@ -176,10 +173,14 @@ Timing Timing::from_speed(const std::vector<double>& frames, const std::vector<d
 
 const char* Timing::kind_name() const {
   switch (kind_) {
-    case Kind::Constant: return "constant";
-    case Kind::Ease: return "ease";
-    case Kind::Keys: return "keys";
-    case Kind::Speed: return "speed";
+    case Kind::Constant:
+      return "constant";
+    case Kind::Ease:
+      return "ease";
+    case Kind::Keys:
+      return "keys";
+    case Kind::Speed:
+      return "speed";
   }
   return "constant";
 }

@@ -21,7 +21,7 @@ from blender_install import install_addon  # noqa: E402
 
 
 def arguments():
-    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else sys.argv[1:]
+    argv = sys.argv[sys.argv.index("--") + 1 :] if "--" in sys.argv else sys.argv[1:]
     parser = argparse.ArgumentParser()
     parser.add_argument("--package", required=True, help="the assembled pathpace/ package folder")
     return parser.parse_known_args(argv)
@@ -31,9 +31,12 @@ def main():
     options, pytest_args = arguments()
     import pytest
 
-    print(f"=== PathPace Blender suite on Blender {bpy.app.version_string} "
-          f"(Python {sys.version.split()[0]}, {'binary' if bpy.app.binary_path.endswith('blender') and 'site-packages' not in bpy.app.binary_path else 'bpy module'}) ===",
-          flush=True)
+    binary = bpy.app.binary_path.endswith("blender") and "site-packages" not in bpy.app.binary_path
+    print(
+        f"=== PathPace Blender suite on Blender {bpy.app.version_string} "
+        f"(Python {sys.version.split()[0]}, {'binary' if binary else 'bpy module'}) ===",
+        flush=True,
+    )
     install_addon(Path(options.package).resolve())
 
     class Counts:
@@ -51,8 +54,11 @@ def main():
 
     counts = Counts()
     code = pytest.main(["-q", "-p", "no:cacheprovider", str(HERE), *pytest_args], plugins=[counts])
-    print(f"=== Blender {bpy.app.version_string}: {counts.passed} passed, {counts.failed} failed, "
-          f"{counts.skipped} skipped (pytest exit code {int(code)}) ===", flush=True)
+    print(
+        f"=== Blender {bpy.app.version_string}: {counts.passed} passed, {counts.failed} failed, "
+        f"{counts.skipped} skipped (pytest exit code {int(code)}) ===",
+        flush=True,
+    )
     sys.stdout.flush()
     # Inside the Blender binary, sys.exit from a --python script is caught; os._exit is final.
     os._exit(int(code))

@@ -6,14 +6,14 @@ import math
 import bpy
 import numpy as np
 import pytest
+from conftest import action_state, assert_same_state, fcurve_state, keyed_object, select_only  # noqa: F401
 from mathutils import Matrix, Vector, geometry
 
-from conftest import action_state, assert_same_state, fcurve_state, keyed_object, select_only  # noqa: F401
 from pathpace import api
 from pathpace.blender import compat, sources
 from pathpace.core import bake as planning
-from pathpace.core.options import BakeOptions
 from pathpace.core.arclength import ArcLength
+from pathpace.core.options import BakeOptions
 from pathpace.core.splines import CatmullRom
 
 NOTES_FRAMES = np.array([22.0, 40.0, 67.0])
@@ -98,8 +98,10 @@ def test_constant_speed_has_equal_arc_length_steps(scene):
     for _ in range(6):
         r = curve.evaluate(t) - plan.channels["location"]
         d1, d2 = curve.evaluate(t, 1), curve.evaluate(t, 2)
-        t = np.clip(t - np.einsum("ij,ij->i", r, d1) / (np.einsum("ij,ij->i", d1, d1) + np.einsum("ij,ij->i", r, d2)),
-                    *curve.domain)
+        t = np.clip(
+            t - np.einsum("ij,ij->i", r, d1) / (np.einsum("ij,ij->i", d1, d1) + np.einsum("ij,ij->i", r, d2)),
+            *curve.domain,
+        )
     steps = np.diff(ArcLength(curve, tolerance=1e-12).distance(t))
     np.testing.assert_allclose(steps, steps.mean(), rtol=1e-6)
     api.bake_path(obj, timing="CONSTANT")
@@ -135,8 +137,13 @@ def test_bezier_curve_source_matches_blenders_interpolate_bezier(scene):
     world = curve_obj.matrix_world
     resolution = 33
     for k in range(3):
-        expected = geometry.interpolate_bezier(world @ Vector(points[k]), world @ Vector(right[k]),
-                                               world @ Vector(left[k + 1]), world @ Vector(points[k + 1]), resolution)
+        expected = geometry.interpolate_bezier(
+            world @ Vector(points[k]),
+            world @ Vector(right[k]),
+            world @ Vector(left[k + 1]),
+            world @ Vector(points[k + 1]),
+            resolution,
+        )
         ours = path.evaluate(path.knots[k] + np.linspace(0, 1, resolution) * (path.knots[k + 1] - path.knots[k]))
         np.testing.assert_allclose(ours, np.array([tuple(v) for v in expected]), atol=2e-5)
     mover = empty("Mover")
@@ -211,6 +218,7 @@ def test_quaternion_orientation_has_no_sign_flips_and_faces_along_the_path(scene
     assert np.all(np.einsum("ij,ij->i", q[1:], q[:-1]) > 0)
     plan = plan_bake(obj, timing="CONSTANT", orientation="MINIMAL_TWIST")
     from pathpace.core import transforms
+
     forward = transforms.quaternions_to_matrices(plan.channels["rotation_quaternion"])[:, :, 1]
     velocity = np.gradient(plan.channels["location"], plan.frames, axis=0)
     tangent = velocity / np.linalg.norm(velocity, axis=1, keepdims=True)
@@ -235,8 +243,11 @@ def test_only_the_baked_range_changes(scene):
     other.keyframe_points.add(2)
     other.keyframe_points.foreach_set("co", np.array([1, 1, 80, 2], dtype=np.float32))
     before_scale = fcurve_state(other)
-    outside = {fc.array_index: [tuple(k.co) for k in fc.keyframe_points if k.co[0] < 20 or k.co[0] > 60]
-               for fc in compat.action_fcurves(obj) if fc.data_path == "location"}
+    outside = {
+        fc.array_index: [tuple(k.co) for k in fc.keyframe_points if k.co[0] < 20 or k.co[0] > 60]
+        for fc in compat.action_fcurves(obj)
+        if fc.data_path == "location"
+    }
     api.bake_path(obj, timing="KEEP", frame_start=20, frame_end=60, step=0.5)
     for fc in compat.action_fcurves(obj):
         if fc.data_path == "location":
@@ -253,6 +264,7 @@ def test_keep_timing_follows_the_spline_through_the_keys_at_their_frames(scene):
     obj = keyed_path("Keep", frames, points)
     summary = api.bake_path(obj, timing="KEEP", interpolation="NATURAL", step=0.25)
     from pathpace.core.splines import NaturalCubic
+
     reference = NaturalCubic(points, frames).evaluate(summary.frames)
     np.testing.assert_allclose(baked(obj, "location", 3, summary.frames), reference, atol=1e-5)
 
@@ -277,16 +289,22 @@ def test_child_of_an_animated_rotated_parent_follows_the_curve_in_world_space(sc
     rng = np.random.default_rng(6)
     points = rng.uniform(-3, 3, size=(3, 3))
     curve_obj = bezier_curve_object("WorldPath", points, points - 0.7, points + 0.7)
-    parent = keyed_object("Parent", {("location", 0): (np.array([1.0, 50.0]), np.array([0.0, 4.0])),
-                                     ("rotation_euler", 2): (np.array([1.0, 50.0]), np.array([0.0, 1.5])),
-                                     ("rotation_euler", 0): (np.array([1.0, 50.0]), np.array([0.3, -0.4]))})
+    parent = keyed_object(
+        "Parent",
+        {
+            ("location", 0): (np.array([1.0, 50.0]), np.array([0.0, 4.0])),
+            ("rotation_euler", 2): (np.array([1.0, 50.0]), np.array([0.0, 1.5])),
+            ("rotation_euler", 0): (np.array([1.0, 50.0]), np.array([0.3, -0.4])),
+        },
+    )
     parent.scale = (1.5, 1.5, 1.5)
     child = empty("Child")
     child.parent = parent
     child.matrix_parent_inverse = Matrix.Translation((0.5, -1, 2)) @ Matrix.Rotation(0.4, 4, "Y")
     child.rotation_mode = "QUATERNION"
-    summary = api.bake_path(child, source="CURVE", curve="WorldPath", timing="CONSTANT", frame_start=1, frame_end=50,
-                            orientation="TANGENT")
+    summary = api.bake_path(
+        child, source="CURVE", curve="WorldPath", timing="CONSTANT", frame_start=1, frame_end=50, orientation="TANGENT"
+    )
     path = sources.path_from_curve(curve_obj).curve
     plan_world = ArcLength(path)
     expected = path.evaluate(plan_world.parameter(np.linspace(0, 1, 50) * plan_world.length))
@@ -346,8 +364,9 @@ def test_timing_curve_property_as_fraction_and_speed(scene):
     plan = plan_bake(obj, timing="CURVE", timing_mode="FRACTION")
     arc = ArcLength(path_of(obj, timing="CURVE"))
     fraction_at = sources.evaluate_fcurve(fcurve, plan.frames)
-    np.testing.assert_allclose(plan.channels["location"],
-                               arc.curve.evaluate(arc.parameter(fraction_at * arc.length)), atol=1e-9)
+    np.testing.assert_allclose(
+        plan.channels["location"], arc.curve.evaluate(arc.parameter(fraction_at * arc.length)), atol=1e-9
+    )
     speed_plan = plan_bake(obj, timing="CURVE", timing_mode="SPEED")
     np.testing.assert_allclose(speed_plan.channels["location"][[0, -1]], NOTES_POINTS[[0, -1]], atol=1e-9)
 
@@ -355,6 +374,7 @@ def test_timing_curve_property_as_fraction_and_speed(scene):
 @pytest.mark.parametrize("rotation_mode", ["XYZ", "ZXY", "QUATERNION", "AXIS_ANGLE"])
 def test_keys_orientation_interpolates_the_objects_rotation_keys(scene, rotation_mode):
     from pathpace.core import rotations, transforms
+
     key_frames = np.array([1.0, 15.0, 40.0])
     euler_keys = np.array([[0.0, 0.0, 0.0], [0.4, -0.3, 1.2], [1.0, 0.2, 2.8]])
     quaternion_keys = transforms.euler_to_quaternions(euler_keys, "XYZ")
@@ -391,7 +411,6 @@ def test_operator_bakes_named_objects_from_a_script(scene):
         bpy.ops.pathpace.bake_path(objects="First, Third")
 
 
-
 def test_delta_transforms_are_honoured(scene):
     rng = np.random.default_rng(12)
     points = rng.uniform(-3, 3, size=(3, 3))
@@ -399,8 +418,17 @@ def test_delta_transforms_are_honoured(scene):
     mover = empty("Delta")
     mover.delta_location = (0.0, 0.0, 5.0)
     mover.delta_rotation_euler = (0.0, 0.0, 1.0)
-    api.bake_path(mover, source="CURVE", curve="DeltaPath", timing="CONSTANT", frame_start=1, frame_end=30,
-                  orientation="TANGENT", forward_axis="Y", up_axis="Z")
+    api.bake_path(
+        mover,
+        source="CURVE",
+        curve="DeltaPath",
+        timing="CONSTANT",
+        frame_start=1,
+        frame_end=30,
+        orientation="TANGENT",
+        forward_axis="Y",
+        up_axis="Z",
+    )
     path = sources.path_from_curve(curve_obj).curve
     arc = ArcLength(path)
     parameters = arc.parameter(np.linspace(0, 1, 30) * arc.length)
@@ -419,11 +447,24 @@ def test_keys_orientation_stays_local_under_a_rotated_parent(scene):
     bezier_curve_object("KeysPath", points, points - 0.6, points + 0.6)
     parent = empty("Turned")
     parent.rotation_euler.z = 1.0
-    child = keyed_object("Keyed", {("rotation_euler", 0): (np.array([1.0, 40.0]), np.array([0.3, 0.3])),
-                                   ("rotation_euler", 2): (np.array([1.0, 40.0]), np.array([0.0, 2.0]))})
+    child = keyed_object(
+        "Keyed",
+        {
+            ("rotation_euler", 0): (np.array([1.0, 40.0]), np.array([0.3, 0.3])),
+            ("rotation_euler", 2): (np.array([1.0, 40.0]), np.array([0.0, 2.0])),
+        },
+    )
     child.parent = parent
-    plan = plan_bake(child, source="CURVE", curve="KeysPath", timing="CONSTANT", frame_start=1, frame_end=40,
-                          orientation="KEYS", rotation_interpolation="SLERP")
+    plan = plan_bake(
+        child,
+        source="CURVE",
+        curve="KeysPath",
+        timing="CONSTANT",
+        frame_start=1,
+        frame_end=40,
+        orientation="KEYS",
+        rotation_interpolation="SLERP",
+    )
     angles = plan.channels["rotation_euler"]
     np.testing.assert_allclose(angles[0], [0.3, 0.0, 0.0], atol=1e-9)
     np.testing.assert_allclose(angles[-1], [0.3, 0.0, 2.0], atol=1e-9)
@@ -471,18 +512,38 @@ def test_locked_channels_are_refused(scene):
     assert_same_state(before, action_state(obj))
 
 
-@pytest.mark.parametrize("order, endpoint, bezier, cyclic, count", [
-    (2, False, False, False, 5), (3, False, False, False, 6), (4, False, False, False, 6),
-    (3, True, False, False, 5), (4, False, True, False, 7), (3, False, False, True, 5),
-    (4, False, False, True, 6), (4, False, True, True, 6),
-])
+@pytest.mark.parametrize(
+    "order, endpoint, bezier, cyclic, count",
+    [
+        (2, False, False, False, 5),
+        (3, False, False, False, 6),
+        (4, False, False, False, 6),
+        (3, True, False, False, 5),
+        (4, False, True, False, 7),
+        (3, False, False, True, 5),
+        (4, False, False, True, 6),
+        (4, False, True, True, 6),
+    ],
+)
 def test_nurbs_variants_follow_blenders_tessellation(scene, order, endpoint, bezier, cyclic, count):
     points = np.random.default_rng(order * 10 + count).uniform(-3, 3, size=(count, 3))
-    assert_follows_tessellation(points_curve_object("Nurbs", "NURBS", points, resolution=16, order_u=order,
-                                                    use_endpoint_u=endpoint, use_bezier_u=bezier, use_cyclic_u=cyclic))
+    assert_follows_tessellation(
+        points_curve_object(
+            "Nurbs",
+            "NURBS",
+            points,
+            resolution=16,
+            order_u=order,
+            use_endpoint_u=endpoint,
+            use_bezier_u=bezier,
+            use_cyclic_u=cyclic,
+        )
+    )
 
 
-@pytest.mark.parametrize("order, endpoint, bezier, cyclic, count", [(3, False, True, True, 5), (4, False, True, False, 4)])
+@pytest.mark.parametrize(
+    "order, endpoint, bezier, cyclic, count", [(3, False, True, True, 5), (4, False, True, False, 4)]
+)
 def test_nurbs_that_blender_refuses_are_refused(scene, order, endpoint, bezier, cyclic, count):
     data = bpy.data.curves.new("Invalid", "CURVE")
     spline = data.splines.new("NURBS")
@@ -504,8 +565,11 @@ def test_api_signatures_and_properties_are_the_options():
     from pathpace.blender import properties
     from pathpace.core.options import InterpolateOptions
 
-    for function, options, first in ((api.bake_path, BakeOptions, "obj"), (api.bake_paths, BakeOptions, "objects"),
-                                     (api.interpolate_fcurves, InterpolateOptions, "fcurves")):
+    for function, options, first in (
+        (api.bake_path, BakeOptions, "obj"),
+        (api.bake_paths, BakeOptions, "objects"),
+        (api.interpolate_fcurves, InterpolateOptions, "fcurves"),
+    ):
         parameters = inspect.signature(function).parameters
         assert next(iter(parameters)) == first
         declared = {name: p.default for name, p in parameters.items() if name not in (first, "progress")}
@@ -514,5 +578,5 @@ def test_api_signatures_and_properties_are_the_options():
         if function is not api.bake_paths:  # which refers to bake_path's documentation
             undocumented = [f.name for f in fields(options) if f"``{f.name}" not in function.__doc__]
             assert not undocumented, function.__name__
-    assert properties.BAKE_PATH_OPTIONS == BakeOptions.names()
-    assert properties.INTERPOLATE_FCURVES_OPTIONS == InterpolateOptions.names()
+    assert BakeOptions.names() == properties.BAKE_PATH_OPTIONS
+    assert InterpolateOptions.names() == properties.INTERPOLATE_FCURVES_OPTIONS

@@ -1,10 +1,9 @@
 """Bulk F-curve reading and writing against Blender's own evaluation."""
 
-import bpy
 import numpy as np
 import pytest
-
 from conftest import evaluate_fcurve, keyed_object
+
 from pathpace.blender import compat, sources, write
 
 
@@ -49,15 +48,21 @@ def test_replace_range_keeps_keys_outside(scene):
     frames = np.array([1.0, 5.0, 10.0, 20.0, 30.0])
     obj = keyed_object("Range", {("location", 0): (frames, np.array([0.0, 1.0, 2.0, 3.0, 4.0]))})
     fcurve = compat.action_fcurves(obj)[0]
-    outside_before = [(tuple(k.co), tuple(k.handle_left), tuple(k.handle_right), k.handle_left_type)
-                      for k in fcurve.keyframe_points if k.co[0] < 5 or k.co[0] > 20]
+    outside_before = [
+        (tuple(k.co), tuple(k.handle_left), tuple(k.handle_right), k.handle_left_type)
+        for k in fcurve.keyframe_points
+        if k.co[0] < 5 or k.co[0] > 20
+    ]
     new_frames = np.arange(5.0, 20.5, 0.5)
     written = write.replace_range(fcurve, new_frames, np.sin(new_frames), 5.0, 20.0)
     assert written == len(new_frames)
     co = np.array([tuple(k.co) for k in fcurve.keyframe_points])
     assert np.all(np.diff(co[:, 0]) > 0)
     np.testing.assert_allclose(co[1:-1], np.column_stack([new_frames, np.sin(new_frames)]), atol=1e-6)
-    outside_after = [(tuple(k.co), tuple(k.handle_left), tuple(k.handle_right), k.handle_left_type)
-                     for k in fcurve.keyframe_points if k.co[0] < 5 or k.co[0] > 20]
+    outside_after = [
+        (tuple(k.co), tuple(k.handle_left), tuple(k.handle_right), k.handle_left_type)
+        for k in fcurve.keyframe_points
+        if k.co[0] < 5 or k.co[0] > 20
+    ]
     assert outside_after == outside_before
     assert all(k.interpolation == "LINEAR" for k in fcurve.keyframe_points if 5 <= k.co[0] <= 20)

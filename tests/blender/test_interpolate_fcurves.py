@@ -6,8 +6,8 @@ import os
 import bpy
 import numpy as np
 import pytest
-
 from conftest import action_state, assert_same_state, evaluate_fcurve, fcurve_state, keyed_object, select_only
+
 from pathpace import api
 from pathpace.blender import compat
 from pathpace.core.splines import BSpline, CatmullRom, KochanekBartels, MonotoneCubic, NaturalCubic
@@ -17,6 +17,7 @@ VALUES = np.array([0.0, 2.5, -1.0, 3.0, 3.2, -4.0, 1.0, 1.5])
 # Blender stores keys and handles as float32: relative error ~6e-8 per coordinate, amplified
 # a little by its Bezier root finding; 2e-6 of the value range is measured headroom.
 FLOAT32_TOLERANCE = 2e-6 * (VALUES.max() - VALUES.min())
+
 
 class BSplineReference:
     """The 2-D B-spline (frame, value) with reflected phantom ends, sampled densely and read
@@ -49,9 +50,11 @@ def subframes(frames, count=997):
 def test_runs_on_the_blender_it_names():
     expected = os.environ.get("PATHPACE_EXPECTED_BLENDER")
     assert expected, "run the suite through tests/blender/run_blender, which names the Blender it expects"
-    assert "%d.%d" % tuple(bpy.app.version[:2]) == expected, f"expected Blender {expected}, running {bpy.app.version_string}"
+    assert "{}.{}".format(*bpy.app.version[:2]) == expected, (
+        f"expected Blender {expected}, running {bpy.app.version_string}"
+    )
     # The compat layer takes the slotted-action path on every Blender >= 4.4, the legacy one before.
-    assert compat.SLOTTED_ACTIONS == (tuple(bpy.app.version[:2]) >= (4, 4))
+    assert (tuple(bpy.app.version[:2]) >= (4, 4)) == compat.SLOTTED_ACTIONS
     assert hasattr(bpy.ops.pathpace, "interpolate_fcurves") and hasattr(bpy.ops.pathpace, "bake_path")
 
 
@@ -105,8 +108,9 @@ def test_clamped_natural_joins_the_handles_outside(scene):
 @pytest.mark.parametrize("method", sorted(REFERENCES))
 def test_bake_output_has_the_right_frames_and_values(scene, method):
     obj = keyed_object("Baked", {("location", 0): (FRAMES, VALUES)})
-    summary = api.interpolate_fcurves(compat.action_fcurves(obj), method=method, scope="ALL", output="BAKE", step=0.25,
-                                      **OPTIONS.get(method, {}))
+    summary = api.interpolate_fcurves(
+        compat.action_fcurves(obj), method=method, scope="ALL", output="BAKE", step=0.25, **OPTIONS.get(method, {})
+    )
     expected_frames = np.arange(FRAMES[0], FRAMES[-1] + 1e-9, 0.25)
     assert summary.keys_changed == len(expected_frames) - 2  # the end keys stay
     fcurve = compat.action_fcurves(obj)[0]
@@ -133,8 +137,11 @@ def test_segments_beyond_a_stretch_keep_their_shape(scene, output):
     outside = (t <= frames[3]) | (t >= frames[6])  # up to the stretch's first key and from its last key on
     np.testing.assert_allclose(after[outside], before[outside], atol=1e-6)
     inside = ~outside
-    np.testing.assert_allclose(after[inside], CatmullRom(values[3:7], frames[3:7]).evaluate(t[inside]),
-                               atol=1e-3 if output == "BAKE" else FLOAT32_TOLERANCE)  # BAKE: linear between samples
+    np.testing.assert_allclose(
+        after[inside],
+        CatmullRom(values[3:7], frames[3:7]).evaluate(t[inside]),
+        atol=1e-3 if output == "BAKE" else FLOAT32_TOLERANCE,
+    )  # BAKE: linear between samples
 
 
 def test_undo_restores_the_exact_previous_state(scene):
@@ -167,8 +174,14 @@ def test_selected_runs_only_and_outside_segments_unchanged(scene):
 
 
 def test_locked_hidden_and_short_curves_are_skipped_with_warnings(scene):
-    obj = keyed_object("Skips", {("location", 0): (FRAMES, VALUES), ("location", 1): (FRAMES, VALUES),
-                                 ("location", 2): (FRAMES[:1], VALUES[:1])})
+    obj = keyed_object(
+        "Skips",
+        {
+            ("location", 0): (FRAMES, VALUES),
+            ("location", 1): (FRAMES, VALUES),
+            ("location", 2): (FRAMES[:1], VALUES[:1]),
+        },
+    )
     locked, hidden, short = compat.action_fcurves(obj)
     locked.lock = True
     hidden.hide = True
@@ -176,7 +189,7 @@ def test_locked_hidden_and_short_curves_are_skipped_with_warnings(scene):
     summary = api.interpolate_fcurves([locked, hidden, short], method="NATURAL", scope="ALL")
     assert summary.curves_changed == 0
     assert len(summary.warnings) == 3 and "locked" in summary.warnings[0] and "hidden" in summary.warnings[1]
-    for b, fc in zip(before, (locked, hidden, short)):
+    for b, fc in zip(before, (locked, hidden, short), strict=True):
         assert_same_state(b, fcurve_state(fc))
 
 
@@ -195,7 +208,7 @@ def test_error_leaves_every_curve_as_it_was(scene):
         api.interpolate_fcurves([first, second], method="SPLINE")
     with pytest.raises(ValueError, match="end must be one of natural, clamped, not_a_knot, got 'periodic'"):
         api.interpolate_fcurves([first, second], method="NATURAL", end="periodic")
-    for fc, b in zip((first, second), before):
+    for fc, b in zip((first, second), before, strict=True):
         assert_same_state(b, fcurve_state(fc))
 
 

@@ -26,12 +26,12 @@ struct SplineCase {
   // Builds the curve through (or guided by) points at explicit times, or with default knots when
   // times is nullopt; closed makes it cyclic (times then has N + 1 entries).
   std::function<PiecewiseCubic(const std::vector<Point>&, int, const OptionalTimes&, bool)> build;
-  bool interpolates = true;    // passes through every point at its knot
-  int continuity = 1;          // C^k at interior joints
+  bool interpolates = true;  // passes through every point at its knot
+  int continuity = 1;        // C^k at interior joints
   bool supports_closed = true;
-  bool natural_ends = false;   // open curves have zero second derivative at both ends
-  int max_dimension = 4;       // highest point dimension the type accepts
-  bool uses_times = true;      // false: knots are fixed by the type, `times` is ignored
+  bool natural_ends = false;  // open curves have zero second derivative at both ends
+  int max_dimension = 4;      // highest point dimension the type accepts
+  bool uses_times = true;     // false: knots are fixed by the type, `times` is ignored
   // Control points whose convex hull holds segment k (for types with the convex hull property);
   // empty when the type promises none. Arguments as for build, then k.
   std::function<std::vector<Point>(const std::vector<Point>&, const OptionalTimes&, bool, std::size_t)> hull;
@@ -80,12 +80,13 @@ inline std::vector<double> uniform_times(std::size_t count) {
 inline std::vector<SplineCase> spline_cases() {
   std::vector<SplineCase> cases;
   for (double alpha : {0.0, 0.5, 1.0}) {
-    cases.push_back({"catmull_rom_alpha_" + std::to_string(alpha).substr(0, 3),
-                     [alpha](const std::vector<Point>& p, int d, const OptionalTimes& t, bool closed) {
-                       // alpha sets the knots only without times (with times it would throw).
-                       return catmull_rom(p, d, t, CatmullRomOptions{t ? std::nullopt : std::optional(alpha), 0.0, closed});
-                     },
-                     true, 1, true, true});
+    cases.push_back(
+        {"catmull_rom_alpha_" + std::to_string(alpha).substr(0, 3),
+         [alpha](const std::vector<Point>& p, int d, const OptionalTimes& t, bool closed) {
+           // alpha sets the knots only without times (with times it would throw).
+           return catmull_rom(p, d, t, CatmullRomOptions{t ? std::nullopt : std::optional(alpha), 0.0, closed});
+         },
+         true, 1, true, true});
   }
   cases.push_back({"cardinal_tension_0.3",
                    [](const std::vector<Point>& p, int d, const OptionalTimes& t, bool closed) {
@@ -144,7 +145,10 @@ inline std::vector<SplineCase> spline_cases() {
                  [smooth](const std::vector<Point>& p, int d, const OptionalTimes& t, bool closed) {
                    return bezier_path(bezier_controls(p, t, closed, smooth), d, t, closed);
                  },
-                 true, smooth ? 1 : 0, true, false};
+                 true,
+                 smooth ? 1 : 0,
+                 true,
+                 false};
     c.hull = [smooth](const std::vector<Point>& p, const OptionalTimes& t, bool closed, std::size_t k) {
       const std::vector<Point> controls = bezier_controls(p, t, closed, smooth);
       return std::vector<Point>{controls[3 * k], controls[3 * k + 1], controls[3 * k + 2],
@@ -159,7 +163,10 @@ inline std::vector<SplineCase> spline_cases() {
                  [](const std::vector<Point>& p, int d, const OptionalTimes&, bool closed) {
                    return uniform_bspline(p, d, closed);
                  },
-                 false, 2, true, false};
+                 false,
+                 2,
+                 true,
+                 false};
     c.uses_times = false;
     c.hull = [](const std::vector<Point>& p, const OptionalTimes&, bool closed, std::size_t k) {
       const std::size_t n = p.size(), first = closed ? k + n - 1 : k;
@@ -173,7 +180,10 @@ inline std::vector<SplineCase> spline_cases() {
                    // Monotone interpolation needs explicit times; default to 0..N-1 here.
                    return monotone_cubic(p, d, t ? *t : uniform_times(p.size()), method);
                  },
-                 true, 1, false, false};
+                 true,
+                 1,
+                 false,
+                 false};
     c.max_dimension = 1;
     cases.push_back(c);
   }

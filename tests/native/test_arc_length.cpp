@@ -4,10 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <random>
 #include <stdexcept>
-
-#include <glm/geometric.hpp>
 
 #include "pathpace/arc_length.hpp"
 #include "pathpace/catmull_rom.hpp"
@@ -96,7 +95,8 @@ TEST(ArcLength, StraightLineWithUnevenSpeedHasChordDistance) {
 // x(u) = u, so s(u) = int_0^u sqrt(1 + 4x^2) dx = u sqrt(1 + 4u^2)/2 + asinh(2u)/4.
 PiecewiseCubic parabola() {
   const Point q0(0.0), q1(0.5, 0.0, 0.0, 0.0), q2(1.0, 1.0, 0.0, 0.0);
-  return PiecewiseCubic({0.0, 1.0}, {bezier_segment(q0, q0 + 2.0 / 3.0 * (q1 - q0), q2 + 2.0 / 3.0 * (q1 - q2), q2)}, 2);
+  return PiecewiseCubic({0.0, 1.0}, {bezier_segment(q0, q0 + 2.0 / 3.0 * (q1 - q0), q2 + 2.0 / 3.0 * (q1 - q2), q2)},
+                        2);
 }
 double parabola_distance(double u) { return u * std::sqrt(1.0 + 4.0 * u * u) / 2.0 + std::asinh(2.0 * u) / 4.0; }
 
@@ -263,7 +263,8 @@ std::vector<std::pair<PiecewiseCubic, Point>> collinear_curves(unsigned seed) {
   for (int i = 0; i < 4; ++i) {
     curves.push_back({natural_cubic(random_points(rng, 9, 1), 1, std::nullopt), x_axis});
     curves.push_back({natural_cubic(random_points(rng, 7, 1), 1, uneven_times(rng, 7)), x_axis});
-    curves.push_back({catmull_rom(random_points(rng, 8, 1), 1, std::nullopt, CatmullRomOptions{0.0, 0.0, false}), x_axis});
+    curves.push_back(
+        {catmull_rom(random_points(rng, 8, 1), 1, std::nullopt, CatmullRomOptions{0.0, 0.0, false}), x_axis});
     // Along the unit direction d through the origin: P_i = f_i d.
     const Point d = glm::normalize(Point(unit(rng), unit(rng), unit(rng), 0.0));
     std::vector<Point> points;

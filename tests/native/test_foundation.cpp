@@ -2,9 +2,8 @@
 // extrapolation, and the error messages bad input gets.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include <glm/geometric.hpp>
+#include <random>
 
 #include "pathpace/catmull_rom.hpp"
 #include "pathpace/knots.hpp"
@@ -19,8 +18,8 @@ namespace {
 std::vector<Point> integer_points() {
   // Integer coordinates: every quantity in the matrix form is a multiple of 1/2, exact in
   // binary, so the comparison below can demand equality.
-  return {Point(0, 0, 0, 0), Point(2, 1, -3, 0), Point(5, -2, 1, 0), Point(6, 4, 2, 0), Point(3, 7, -1, 0),
-          Point(-1, 2, 0, 0)};
+  return {Point(0, 0, 0, 0), Point(2, 1, -3, 0), Point(5, -2, 1, 0),
+          Point(6, 4, 2, 0), Point(3, 7, -1, 0), Point(-1, 2, 0, 0)};
 }
 
 TEST(CatmullRomMatrix, UniformAlphaZeroIsTheNotesMatrixFormExactly) {
@@ -31,7 +30,8 @@ TEST(CatmullRomMatrix, UniformAlphaZeroIsTheNotesMatrixFormExactly) {
   const double M[4][4] = {{-1, 3, -3, 1}, {2, -5, 4, -1}, {-1, 0, 1, 0}, {0, 2, 0, 0}};
   for (std::size_t k = 1; k + 2 < p.size(); ++k) {
     Point abcd[4];
-    for (int r = 0; r < 4; ++r) abcd[r] = 0.5 * (M[r][0] * p[k - 1] + M[r][1] * p[k] + M[r][2] * p[k + 1] + M[r][3] * p[k + 2]);
+    for (int r = 0; r < 4; ++r)
+      abcd[r] = 0.5 * (M[r][0] * p[k - 1] + M[r][1] * p[k] + M[r][2] * p[k + 1] + M[r][3] * p[k + 2]);
     const CubicSegment& s = curve.segment(k);
     EXPECT_EQ(s.c3, abcd[0]) << "segment " << k;
     EXPECT_EQ(s.c2, abcd[1]) << "segment " << k;
@@ -46,7 +46,8 @@ TEST(CatmullRomMatrix, TheNotesBlendingPolynomialsAgree) {
   const PiecewiseCubic curve = catmull_rom(p, 3, std::nullopt, CatmullRomOptions{0.0, 0.0, false});
   const std::size_t k = 2;
   for (double u : {0.125, 0.25, 0.5, 0.75}) {
-    // P(u) = p_{k-1}(-0.5u^3 + u^2 - 0.5u) + p_k(1.5u^3 - 2.5u^2 + 1) + p_{k+1}(-1.5u^3 + 2u^2 + 0.5u) + p_{k+2}(0.5u^3 - 0.5u^2)
+    // P(u) = p_{k-1}(-0.5u^3 + u^2 - 0.5u) + p_k(1.5u^3 - 2.5u^2 + 1) + p_{k+1}(-1.5u^3 + 2u^2 + 0.5u) + p_{k+2}(0.5u^3
+    // - 0.5u^2)
     const double u2 = u * u, u3 = u2 * u;
     const Point expected = p[k - 1] * (-0.5 * u3 + u2 - 0.5 * u) + p[k] * (1.5 * u3 - 2.5 * u2 + 1) +
                            p[k + 1] * (-1.5 * u3 + 2 * u2 + 0.5 * u) + p[k + 2] * (0.5 * u3 - 0.5 * u2);
@@ -104,17 +105,29 @@ TEST(Knots, UniformKnotsAndTheSeamNeighbours) {
 
 TEST(Validation, MessagesQuoteTheOffendingValue) {
   const std::vector<Point> p = {Point(0.0), Point(1, 0, 0, 0), Point(2, 1, 0, 0)};
-  EXPECT_EQ(testing::error_of([&] { catmull_rom(p, 2, std::vector<double>{0.0, 2.0, 2.0}); }),
+  EXPECT_EQ(testing::error_of([&] {
+              catmull_rom(p, 2, std::vector<double>{0.0, 2.0, 2.0});
+            }),
             "times must increase strictly: times[2] = 2 after times[1] = 2");
-  EXPECT_EQ(testing::error_of([&] { catmull_rom({Point(0.0)}, 2, std::nullopt); }), "a Catmull-Rom curve needs at least 2 points, got 1");
+  EXPECT_EQ(testing::error_of([&] { catmull_rom({Point(0.0)}, 2, std::nullopt); }),
+            "a Catmull-Rom curve needs at least 2 points, got 1");
   std::vector<Point> with_nan = p;
   with_nan[1].y = std::nan("");
-  EXPECT_EQ(testing::error_of([&] { natural_cubic(with_nan, 2, std::nullopt); }), "points[1][1] must be finite, got nan");
+  EXPECT_EQ(testing::error_of([&] { natural_cubic(with_nan, 2, std::nullopt); }),
+            "points[1][1] must be finite, got nan");
   EXPECT_EQ(testing::error_of([&] { parse_end_condition("periodic"); }),
             "unknown end condition 'periodic' (expected 'natural', 'clamped' or 'not_a_knot')");
-  EXPECT_EQ(testing::error_of([&] { catmull_rom(p, 2, std::vector<double>{0.0, 1.0}); }), "times must have 3 entries for 3 points, got 2");
-  EXPECT_EQ(testing::error_of([&] { catmull_rom(p, 2, std::nullopt, CatmullRomOptions{1.5, 0.0, false}); }), "alpha must be in [0, 1], got 1.5");
-  EXPECT_EQ(testing::error_of([&] { natural_cubic(p, 2, std::nullopt, NaturalCubicOptions{EndCondition::Clamped, {}, {}, false}); }),
+  EXPECT_EQ(testing::error_of([&] {
+              catmull_rom(p, 2, std::vector<double>{0.0, 1.0});
+            }),
+            "times must have 3 entries for 3 points, got 2");
+  EXPECT_EQ(testing::error_of([&] {
+              catmull_rom(p, 2, std::nullopt, CatmullRomOptions{1.5, 0.0, false});
+            }),
+            "alpha must be in [0, 1], got 1.5");
+  EXPECT_EQ(testing::error_of([&] {
+              natural_cubic(p, 2, std::nullopt, NaturalCubicOptions{EndCondition::Clamped, {}, {}, false});
+            }),
             "end condition 'clamped' needs start_tangent and end_tangent");
 }
 
@@ -122,8 +135,11 @@ TEST(Validation, OptionsThatWouldBeIgnoredAreRejected) {
   const std::vector<Point> p = {Point(0.0), Point(1, 0, 0, 0), Point(2, 1, 0, 0)};
   const std::vector<double> times = {0.0, 1.0, 3.0};
   // alpha only sets knots when no times are given.
-  EXPECT_EQ(testing::error_of([&] { catmull_rom(p, 2, times, CatmullRomOptions{0.5, 0.0, false}); }),
-            "alpha sets the knots only when no times are given; got alpha = 0.5 together with times (pass one or the other)");
+  EXPECT_EQ(
+      testing::error_of([&] {
+        catmull_rom(p, 2, times, CatmullRomOptions{0.5, 0.0, false});
+      }),
+      "alpha sets the knots only when no times are given; got alpha = 0.5 together with times (pass one or the other)");
   KochanekBartelsOptions kb;
   kb.alpha = 1.0;
   EXPECT_NE(testing::error_of([&] { kochanek_bartels(p, 2, times, kb); }).find("got alpha = 1 together with times"),

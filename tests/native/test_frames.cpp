@@ -6,14 +6,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <glm/geometric.hpp>
 #include <random>
 
-#include <glm/geometric.hpp>
-
 #include "pathpace/catmull_rom.hpp"
+#include "pathpace/constants.hpp"
 #include "pathpace/frames.hpp"
 #include "pathpace/timing.hpp"
-#include "pathpace/constants.hpp"
 #include "test_support.hpp"
 
 namespace pathpace {
@@ -108,8 +107,8 @@ Samples sample_trefoil(int count) {
     const double r = 2.0 + std::cos(3 * t), dr = -3.0 * std::sin(3 * t);
     out.s.push_back(t);
     out.x.push_back(Vec3(r * std::cos(2 * t), r * std::sin(2 * t), std::sin(3 * t)));
-    out.d1.push_back(Vec3(dr * std::cos(2 * t) - 2 * r * std::sin(2 * t), dr * std::sin(2 * t) + 2 * r * std::cos(2 * t),
-                          3 * std::cos(3 * t)));
+    out.d1.push_back(Vec3(dr * std::cos(2 * t) - 2 * r * std::sin(2 * t),
+                          dr * std::sin(2 * t) + 2 * r * std::cos(2 * t), 3 * std::cos(3 * t)));
   }
   out.x.back() = out.x.front();  // exactly closed
   out.d1.back() = out.d1.front();
@@ -121,7 +120,8 @@ TEST(MinimalTwistFrames, ClosedLoopSpreadsTheLeftoverTwistEvenlyAndCloses) {
   const FrameVectors open = minimal_twist_frames(p.x, p.d1, Vec3(0, 0, 1), false);
   const FrameVectors closed = minimal_twist_frames(p.x, p.d1, Vec3(0, 0, 1), true);
   const Vec3 t0 = open.forward[0];
-  const double phi = std::atan2(glm::dot(glm::cross(open.up.back(), open.up[0]), t0), glm::dot(open.up.back(), open.up[0]));
+  const double phi =
+      std::atan2(glm::dot(glm::cross(open.up.back(), open.up[0]), t0), glm::dot(open.up.back(), open.up[0]));
   EXPECT_GT(std::abs(phi), 1e-2);  // without the correction it would not close
   EXPECT_LT(glm::length(closed.up.back() - closed.up.front()), kTight);
   // Twist rate: zero for the RMF, the constant phi / L once the leftover is spread.
@@ -151,7 +151,7 @@ TEST(TangentFrames, UpLiesInThePlaneOfTangentAndWorldUp) {
     EXPECT_NEAR(glm::length(U), 1.0, kTight);
     EXPECT_NEAR(glm::dot(T, U), 0.0, kTight);
     EXPECT_NEAR(glm::dot(glm::cross(T, U), w), 0.0, kTight);  // coplanar with T and w
-    EXPECT_GT(glm::dot(U, w), 0.0);                          // toward world up, not away
+    EXPECT_GT(glm::dot(U, w), 0.0);                           // toward world up, not away
   }
 }
 
@@ -178,7 +178,9 @@ TEST(TangentFrames, ZeroTangentsCarryTheNeighboursDirection) {
   EXPECT_LT(glm::length(f.forward[0] - Vec3(0, 1, 0)), kTight);
   EXPECT_LT(glm::length(f.forward[2] - Vec3(0, 1, 0)), kTight);
   EXPECT_LT(glm::length(f.forward[3] - Vec3(1, 0, 0)), kTight);
-  EXPECT_NE(error_of([] { tangent_frames({Vec3(0.0), Vec3(0.0)}, Vec3(0, 0, 1)); }).find("does not move"),
+  EXPECT_NE(error_of([] {
+              tangent_frames({Vec3(0.0), Vec3(0.0)}, Vec3(0, 0, 1));
+            }).find("does not move"),
             std::string::npos);
   EXPECT_NE(error_of([] { tangent_frames({Vec3(1, 0, 0)}, Vec3(0.0)); }).find("world_up"), std::string::npos);
 }
@@ -232,7 +234,7 @@ TEST(Banking, LevelTurnBanksByLateralAccelerationIntoTheTurn) {
   for (std::size_t i = 0; i < q.size(); ++i) {
     const Vec3 up = rotate(q[i], Vec3(0, 0, 1));
     EXPECT_NEAR(std::acos(glm::dot(up, z)), left[i], 1e-12);
-    EXPECT_GT(glm::dot(up, -x[i]), 0.0) << i;  // -x is toward the centre
+    EXPECT_GT(glm::dot(up, -x[i]), 0.0) << i;                                    // -x is toward the centre
     EXPECT_LT(glm::length(rotate(q[i], Vec3(0, 1, 0)) - f.forward[i]), kTight);  // roll keeps forward
   }
   // Clockwise: the other way; and the clamp.
@@ -250,11 +252,13 @@ TEST(Banking, ZeroOnStraightRunsAndInVerticalLoops) {
   EXPECT_EQ(straight[0], 0.0);
   EXPECT_EQ(straight[1], 0.0);
   // A loop in the xz plane turns about y: no sideways lean.
-  const auto loop = bank_angles({Vec3(1, 0, 0), Vec3(0, 0, 1)}, {Vec3(0, 0, 1), Vec3(-1, 0, 0)}, {1.0, 1.0}, z, 5.0, 1.0);
+  const auto loop =
+      bank_angles({Vec3(1, 0, 0), Vec3(0, 0, 1)}, {Vec3(0, 0, 1), Vec3(-1, 0, 0)}, {1.0, 1.0}, z, 5.0, 1.0);
   EXPECT_NEAR(loop[0], 0.0, kTight);
   EXPECT_NEAR(loop[1], 0.0, kTight);
-  EXPECT_NE(error_of([] { bank_angles({Vec3(1, 0, 0)}, {Vec3(0.0)}, {1.0}, Vec3(0, 0, 1), 1.0, -0.1); }).find("max_bank"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([] { bank_angles({Vec3(1, 0, 0)}, {Vec3(0.0)}, {1.0}, Vec3(0, 0, 1), 1.0, -0.1); }).find("max_bank"),
+      std::string::npos);
 }
 
 TEST(Smoothing, GaussianWindowKeepsLinesAndBoundsAndLowersPeaks) {
@@ -445,7 +449,7 @@ double roll_between(const Quat& banked, const Quat& plain) {
 }
 
 TEST(PathFrames, MotionPathUsesCurveDirectionsAtItsParametersAndSpeedsPerFrame) {
-  const std::vector<Point> points{Point(0, 0, 0, 0), Point(2, 0, 0, 0), Point(4, 0, 0, 0), Point(6, 0, 0, 0),
+  const std::vector<Point> points{Point(0, 0, 0, 0), Point(2, 0, 0, 0), Point(4, 0, 0, 0),  Point(6, 0, 0, 0),
                                   Point(8, 2, 0, 0), Point(8, 4, 0, 0), Point(10, 6, 0, 0), Point(12, 6, 0, 0)};
   CatmullRomOptions uniform;
   uniform.alpha = 0.0;
@@ -456,7 +460,8 @@ TEST(PathFrames, MotionPathUsesCurveDirectionsAtItsParametersAndSpeedsPerFrame) 
   std::vector<double> parameters(frames.size());
   path.sample_many(frames.data(), frames.size(), MotionQuantity::Parameter, parameters.data());
   for (FrameMode mode : {FrameMode::Tangent, FrameMode::MinimalTwist, FrameMode::Frenet}) {
-    const auto along = path_frames(path, frames, mode_options(mode)), on_curve = path_frames(curve, parameters, mode_options(mode));
+    const auto along = path_frames(path, frames, mode_options(mode)),
+               on_curve = path_frames(curve, parameters, mode_options(mode));
     for (std::size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(along[i], on_curve[i]);
   }
   // At rest (frame 1) it still faces along the curve; the bank uses the speed in units per frame.

@@ -4,21 +4,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
-
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <random>
 
+#include "pathpace/constants.hpp"
 #include "pathpace/euler.hpp"
 #include "pathpace/quaternion.hpp"
-#include "pathpace/constants.hpp"
 #include "test_support.hpp"
 
 namespace pathpace {
 namespace {
 
 using testing::error_of;
-
 
 Vec3 random_axis(std::mt19937& rng) {
   std::normal_distribution<double> normal;
@@ -104,7 +102,9 @@ TEST(QuaternionEuler, EveryOrderIsTheProductOfFixedAxisRotationsAndRoundTrips) {
       EXPECT_LT(glm::length(back - xyz), 1e-12) << order;
     }
   }
-  EXPECT_NE(error_of([] { quaternions_to_euler({Quat(1, 0, 0, 0), Quat(0, 0, 0, 0)}, "XYZ"); }).find("quaternions[1]"),
+  EXPECT_NE(error_of([] {
+              quaternions_to_euler({Quat(1, 0, 0, 0), Quat(0, 0, 0, 0)}, "XYZ");
+            }).find("quaternions[1]"),
             std::string::npos);
 }
 

@@ -6,9 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
-
 #include <glm/geometric.hpp>
+#include <random>
 
 #include "pathpace/catmull_rom.hpp"
 #include "pathpace/rotation.hpp"
@@ -49,7 +48,9 @@ std::vector<Quat> walk_keys(std::mt19937& rng, std::size_t n) {
   return keys;
 }
 
-std::vector<double> uneven_times(std::mt19937& rng, std::size_t n) { return testing::uneven_times(rng, n, -1.5, 0.25, 4.0); }
+std::vector<double> uneven_times(std::mt19937& rng, std::size_t n) {
+  return testing::uneven_times(rng, n, -1.5, 0.25, 4.0);
+}
 
 double distance_up_to_sign(const Quat& a, const Quat& b) { return std::min(glm::length(a - b), glm::length(a + b)); }
 
@@ -265,14 +266,14 @@ std::string case_name(const ::testing::TestParamInfo<SplineCase>& info) {
   return std::string(rotation_method_name(info.param.method)) + (info.param.closed ? "_closed" : "_open");
 }
 
-INSTANTIATE_TEST_SUITE_P(AllMethods, RotationSplineProperties,
-                         ::testing::Values(SplineCase{RotationMethod::Slerp, false}, SplineCase{RotationMethod::Slerp, true},
-                                           SplineCase{RotationMethod::Squad, false}, SplineCase{RotationMethod::Squad, true},
-                                           SplineCase{RotationMethod::CatmullRom, false},
-                                           SplineCase{RotationMethod::CatmullRom, true},
-                                           SplineCase{RotationMethod::KochanekBartels, false},
-                                           SplineCase{RotationMethod::KochanekBartels, true}),
-                         case_name);
+INSTANTIATE_TEST_SUITE_P(
+    AllMethods, RotationSplineProperties,
+    ::testing::Values(SplineCase{RotationMethod::Slerp, false}, SplineCase{RotationMethod::Slerp, true},
+                      SplineCase{RotationMethod::Squad, false}, SplineCase{RotationMethod::Squad, true},
+                      SplineCase{RotationMethod::CatmullRom, false}, SplineCase{RotationMethod::CatmullRom, true},
+                      SplineCase{RotationMethod::KochanekBartels, false},
+                      SplineCase{RotationMethod::KochanekBartels, true}),
+    case_name);
 
 // ---- rotation splines: independent references --------------------------------------------------
 
@@ -300,7 +301,8 @@ TEST(RotationSplineReference, CoaxialKeysFollowTheEuclideanCatmullRomOfTheAngles
       for (int i = 0; i <= 300; ++i) {
         const double t = times.front() + (times.back() - times.front()) * i / 300.0;
         const Quat expected = glm::angleAxis(reference.evaluate(t).x, axis);
-        EXPECT_LT(distance_up_to_sign(spline.evaluate(t), expected), 1e-12) << rotation_method_name(method) << " t=" << t;
+        EXPECT_LT(distance_up_to_sign(spline.evaluate(t), expected), 1e-12)
+            << rotation_method_name(method) << " t=" << t;
         EXPECT_LT(glm::length(spline.angular_velocity(t) - reference.evaluate(t, 1).x * axis), 1e-11)
             << rotation_method_name(method) << " t=" << t;
       }
@@ -318,7 +320,8 @@ TEST(RotationSplineReference, SquadWithUniformTimesIsShoemakes) {
   const RotationSpline spline(raw, std::nullopt, o);
   const auto& q = spline.keys();
   auto inner = [&](std::size_t i) {
-    return q[i] * quat_exp(-0.25 * (quat_log(glm::conjugate(q[i]) * q[i + 1]) + quat_log(glm::conjugate(q[i]) * q[i - 1])));
+    return q[i] *
+           quat_exp(-0.25 * (quat_log(glm::conjugate(q[i]) * q[i + 1]) + quat_log(glm::conjugate(q[i]) * q[i - 1])));
   };
   for (std::size_t k = 1; k + 2 < q.size(); ++k)
     for (double u : {0.0, 0.15, 0.5, 0.71, 1.0}) {
@@ -347,7 +350,8 @@ TEST(RotationSpline, SlerpSegmentsTurnAtConstantAngularVelocity) {
   const RotationSpline spline(raw, times);
   const auto& keys = spline.keys();
   for (std::size_t k = 0; k < 3; ++k) {
-    const Vec3 expected = rotate(keys[k], 2.0 * quat_log(glm::conjugate(keys[k]) * keys[k + 1])) / (times[k + 1] - times[k]);
+    const Vec3 expected =
+        rotate(keys[k], 2.0 * quat_log(glm::conjugate(keys[k]) * keys[k + 1])) / (times[k + 1] - times[k]);
     for (double u : {0.0, 0.3, 0.999})
       EXPECT_LT(glm::length(spline.angular_velocity(times[k] + u * (times[k + 1] - times[k])) - expected), 1e-12);
   }
@@ -389,7 +393,8 @@ TEST(RotationSpline, ClosedLoopRepeatsContinuouslyInSign) {
 
 TEST(RotationSpline, OpenSplineHoldsItsEndsOutsideTheDomain) {
   std::mt19937 rng(25);
-  const RotationSpline spline(walk_keys(rng, 3), std::vector<double>{1.0, 2.0, 4.0}, options_for(RotationMethod::CatmullRom));
+  const RotationSpline spline(walk_keys(rng, 3), std::vector<double>{1.0, 2.0, 4.0},
+                              options_for(RotationMethod::CatmullRom));
   EXPECT_LT(glm::length(spline.evaluate(-3.0) - spline.keys()[0]), kTight);
   EXPECT_LT(glm::length(spline.evaluate(9.0) - spline.keys()[2]), kTight);
   EXPECT_EQ(glm::length(spline.angular_velocity(9.0)), 0.0);
@@ -415,15 +420,22 @@ using testing::error_of;
 
 TEST(RotationSplineValidation, BadInputIsRejectedWithTheValue) {
   const Quat a(1, 0, 0, 0), b(0, 1, 0, 0);
-  EXPECT_NE(error_of([&] { RotationSpline({a, Quat(0, 0, 0, 0), b}, std::nullopt); }).find("quaternions[1]"),
+  EXPECT_NE(error_of([&] {
+              RotationSpline({a, Quat(0, 0, 0, 0), b}, std::nullopt);
+            }).find("quaternions[1]"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { RotationSpline({a, b, Quat(NAN, 0, 0, 1)}, std::nullopt); }).find("quaternions[2]"),
+  EXPECT_NE(error_of([&] {
+              RotationSpline({a, b, Quat(NAN, 0, 0, 1)}, std::nullopt);
+            }).find("quaternions[2]"),
             std::string::npos);
   EXPECT_NE(error_of([&] { RotationSpline({a}, std::nullopt); }).find("at least 2"), std::string::npos);
-  EXPECT_NE(error_of([&] { RotationSpline({a, b}, std::vector<double>{0.0, 0.0}); }).find("increase strictly"),
+  EXPECT_NE(error_of([&] {
+              RotationSpline({a, b}, std::vector<double>{0.0, 0.0});
+            }).find("increase strictly"),
             std::string::npos);
-  EXPECT_NE(error_of([&] { RotationSpline({a, b}, std::vector<double>{0.0, 1.0}, options_for(RotationMethod::Slerp, true)); })
-                .find("3 entries"),
+  EXPECT_NE(error_of([&] {
+              RotationSpline({a, b}, std::vector<double>{0.0, 1.0}, options_for(RotationMethod::Slerp, true));
+            }).find("3 entries"),
             std::string::npos);
   EXPECT_NE(error_of([] { parse_rotation_method("bezier"); }).find("'bezier'"), std::string::npos);
   RotationSplineOptions o;

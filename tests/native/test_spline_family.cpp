@@ -7,9 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <random>
-
 #include <glm/geometric.hpp>
+#include <random>
 
 #include "pathpace/bezier.hpp"
 #include "pathpace/bspline.hpp"
@@ -41,7 +40,9 @@ std::string message_of(const std::function<void()>& call) {
 
 using testing::random_points;
 
-std::vector<double> random_times(std::mt19937& rng, std::size_t n) { return testing::uneven_times(rng, n, -2.0, 0.2, 3.0); }
+std::vector<double> random_times(std::mt19937& rng, std::size_t n) {
+  return testing::uneven_times(rng, n, -2.0, 0.2, 3.0);
+}
 
 void expect_same_curve(const PiecewiseCubic& a, const PiecewiseCubic& b, double tolerance) {
   ASSERT_EQ(a.segment_count(), b.segment_count());
@@ -84,8 +85,8 @@ TEST(Hermite, SegmentIsTheHermiteBasisCombination) {
   EXPECT_EQ(curve.knots(), (std::vector<double>{0.0, 1.0, 2.0}));
   for (double u : {0.0, 0.2, 0.5, 0.9, 1.0}) {
     const double u2 = u * u, u3 = u2 * u;
-    const Point expected = (2 * u3 - 3 * u2 + 1) * p[1] + (u3 - 2 * u2 + u) * m[1] + (-2 * u3 + 3 * u2) * p[2] +
-                           (u3 - u2) * m[2];
+    const Point expected =
+        (2 * u3 - 3 * u2 + 1) * p[1] + (u3 - 2 * u2 + u) * m[1] + (-2 * u3 + 3 * u2) * p[2] + (u3 - u2) * m[2];
     EXPECT_LT(max_abs(curve.evaluate(1.0 + u) - expected), kExact) << u;
   }
   EXPECT_LT(max_abs(curve.evaluate(1.0, 1) - m[1]), kExact);
@@ -109,8 +110,12 @@ TEST(Hermite, BadInputIsRejectedNamingIt) {
   m[2].y = INFINITY;
   EXPECT_EQ(message_of([&] { hermite(p, m, 2); }), "tangents[2][1] must be finite, got inf");
   m[2].y = 0.0;
-  EXPECT_EQ(message_of([&] { hermite(p, m, 2, std::vector<double>{0, 1}); }), "times must have 3 entries for 3 points, got 2");
-  EXPECT_EQ(message_of([&] { hermite({Point(0.0)}, {Point(0.0)}, 2); }), "a Hermite curve needs at least 2 points, got 1");
+  EXPECT_EQ(message_of([&] {
+              hermite(p, m, 2, std::vector<double>{0, 1});
+            }),
+            "times must have 3 entries for 3 points, got 2");
+  EXPECT_EQ(message_of([&] { hermite({Point(0.0)}, {Point(0.0)}, 2); }),
+            "a Hermite curve needs at least 2 points, got 1");
 }
 
 // ---- Kochanek-Bartels and Cardinal ----------------------------------------------------------
@@ -143,8 +148,8 @@ TEST(KochanekBartels, TensionAloneIsTheCardinalSpline) {
   for (double tension : {-0.5, 0.3, 1.0}) {
     KochanekBartelsOptions o;
     o.tension = {tension};
-    expect_same_curve(kochanek_bartels(points, 2, times, o), catmull_rom(points, 2, times, CatmullRomOptions{std::nullopt, tension, false}),
-                      kExact);
+    expect_same_curve(kochanek_bartels(points, 2, times, o),
+                      catmull_rom(points, 2, times, CatmullRomOptions{std::nullopt, tension, false}), kExact);
   }
 }
 
@@ -287,7 +292,9 @@ TEST(KochanekBartels, BadParametersAreRejectedNamingThem) {
   EXPECT_EQ(message_of([&] { kochanek_bartels(p, 2, std::nullopt, o); }), "continuity must be finite, got inf");
   o.continuity = {0.0};
   o.closed = true;
-  EXPECT_EQ(message_of([&] { kochanek_bartels({Point(0.0), Point(1.0)}, 2, std::nullopt, o); }),
+  EXPECT_EQ(message_of([&] {
+              kochanek_bartels({Point(0.0), Point(1.0)}, 2, std::nullopt, o);
+            }),
             "a closed Kochanek-Bartels curve needs at least 3 points, got 2");
 }
 
@@ -302,10 +309,12 @@ TEST(Cardinal, UniformSegmentsAreTheCardinalMatrixForm) {
     const PiecewiseCubic curve = catmull_rom(p, 3, std::nullopt, CatmullRomOptions{0.0, tension, false});
     for (std::size_t k = 1; k + 2 < p.size(); ++k) {
       Point abcd[4];
-      for (int r = 0; r < 4; ++r) abcd[r] = M[r][0] * p[k - 1] + M[r][1] * p[k] + M[r][2] * p[k + 1] + M[r][3] * p[k + 2];
+      for (int r = 0; r < 4; ++r)
+        abcd[r] = M[r][0] * p[k - 1] + M[r][1] * p[k] + M[r][2] * p[k + 1] + M[r][3] * p[k + 2];
       const CubicSegment& seg = curve.segment(k);
-      EXPECT_LT(max_abs(seg.c3 - abcd[0]) + max_abs(seg.c2 - abcd[1]) + max_abs(seg.c1 - abcd[2]) + max_abs(seg.c0 - abcd[3]),
-                kExact)
+      EXPECT_LT(
+          max_abs(seg.c3 - abcd[0]) + max_abs(seg.c2 - abcd[1]) + max_abs(seg.c1 - abcd[2]) + max_abs(seg.c0 - abcd[3]),
+          kExact)
           << "tension " << tension << " segment " << k;
     }
   }
@@ -380,7 +389,8 @@ TEST(BezierPoint, CubicAgreesWithTheSegmentAndBulkWithScalar) {
 
 TEST(BezierPoint, StaysInsideTheControlPolygonsBoundingInterval) {
   // 1-D convex hull: the curve never leaves [min b_i, max b_i] on u in [0, 1].
-  const std::vector<Point> b = {Point(0.0), Point(5, 0, 0, 0), Point(-2, 0, 0, 0), Point(1, 0, 0, 0), Point(3, 0, 0, 0)};
+  const std::vector<Point> b = {Point(0.0), Point(5, 0, 0, 0), Point(-2, 0, 0, 0), Point(1, 0, 0, 0),
+                                Point(3, 0, 0, 0)};
   for (int i = 0; i <= 100; ++i) {
     const double x = bezier_point(b, i / 100.0).x;
     EXPECT_GE(x, -2.0);
@@ -408,12 +418,16 @@ TEST(BezierPath, ExportsTheControlsItWasGivenInBlendersOrder) {
 TEST(BezierPath, BadCountsAndTimesAreRejected) {
   const std::vector<Point> five(5, Point(0.0));
   EXPECT_EQ(message_of([&] { bezier_path(five, 2); }),
-            "an open Bezier path needs 3k + 1 control points (anchor, right handle, left handle, anchor, ...), k >= 1, got 5");
-  EXPECT_EQ(message_of([&] { bezier_path(five, 2, std::nullopt, true); }),
-            "a closed Bezier path needs 3k control points (anchor, right handle, left handle, ...; the last is the first "
-            "anchor's left handle), k >= 1, got 5");
+            "an open Bezier path needs 3k + 1 control points (anchor, right handle, left handle, anchor, ...), k >= 1, "
+            "got 5");
+  EXPECT_EQ(
+      message_of([&] { bezier_path(five, 2, std::nullopt, true); }),
+      "a closed Bezier path needs 3k control points (anchor, right handle, left handle, ...; the last is the first "
+      "anchor's left handle), k >= 1, got 5");
   const std::vector<Point> seven(7, Point(0.0));
-  EXPECT_EQ(message_of([&] { bezier_path(seven, 2, std::vector<double>{0, 1}); }),
+  EXPECT_EQ(message_of([&] {
+              bezier_path(seven, 2, std::vector<double>{0, 1});
+            }),
             "times must have 3 entries (one per anchor) for 2 Bezier segments, got 2");
   EXPECT_EQ(message_of([&] { bezier_point({}, 0.5); }), "a Bezier curve needs at least 1 control point, got 0");
   EXPECT_EQ(message_of([&] { bezier_point(seven, NAN); }), "Bezier parameter u must be finite, got nan");
@@ -460,8 +474,8 @@ TEST(UniformBSpline, ReproducesEvenlySpacedCollinearControlsAsUniformMotion) {
 }
 
 TEST(UniformBSpline, TripledEndPointsAreInterpolated) {
-  const std::vector<Point> p = {Point(0.0), Point(0.0), Point(0.0), Point(2, 3, 0, 0), Point(5, 1, 0, 0),
-                                Point(5, 1, 0, 0), Point(5, 1, 0, 0)};
+  const std::vector<Point> p = {Point(0.0),        Point(0.0),        Point(0.0),       Point(2, 3, 0, 0),
+                                Point(5, 1, 0, 0), Point(5, 1, 0, 0), Point(5, 1, 0, 0)};
   const PiecewiseCubic curve = uniform_bspline(p, 2);
   EXPECT_LT(max_abs(curve.evaluate(0.0) - p.front()), kExact);
   EXPECT_LT(max_abs(curve.evaluate(curve.t_end()) - p.back()), kExact);
@@ -469,9 +483,12 @@ TEST(UniformBSpline, TripledEndPointsAreInterpolated) {
 
 TEST(UniformBSpline, TooFewControlPointsAreRejected) {
   const std::vector<Point> three(3, Point(0.0));
-  EXPECT_EQ(message_of([&] { uniform_bspline(three, 2); }), "an open uniform cubic B-spline needs at least 4 points, got 3");
+  EXPECT_EQ(message_of([&] { uniform_bspline(three, 2); }),
+            "an open uniform cubic B-spline needs at least 4 points, got 3");
   EXPECT_EQ(uniform_bspline(three, 2, true).segment_count(), 3u);
-  EXPECT_EQ(message_of([&] { uniform_bspline({Point(0.0), Point(1.0)}, 2, true); }),
+  EXPECT_EQ(message_of([&] {
+              uniform_bspline({Point(0.0), Point(1.0)}, 2, true);
+            }),
             "a closed uniform cubic B-spline needs at least 3 points, got 2");
 }
 
@@ -558,14 +575,23 @@ TEST(MonotoneCubic, FlatKeysStayFlatAndTwoKeysAreALine) {
 
 TEST(MonotoneCubic, BadInputIsRejectedNamingIt) {
   const std::vector<Point> p = {Point(0, 1, 0, 0), Point(1, 2, 0, 0), Point(2, 2, 0, 0)};
-  EXPECT_EQ(message_of([&] { monotone_cubic(p, 2, {0, 1, 2}); }),
+  EXPECT_EQ(message_of([&] {
+              monotone_cubic(p, 2, {0, 1, 2});
+            }),
             "monotone cubic interpolation takes 1-D values (one channel, e.g. an F-curve), got points of dimension 2; "
             "interpolate each channel separately");
-  EXPECT_EQ(message_of([&] { monotone_cubic(as_points({0, 1, 2}), 1, {0, 1}); }), "times must have 3 entries for 3 points, got 2");
-  EXPECT_EQ(message_of([&] { monotone_cubic(as_points({0, 1, 2}), 1, {0, 2, 1}); }),
+  EXPECT_EQ(message_of([&] {
+              monotone_cubic(as_points({0, 1, 2}), 1, {0, 1});
+            }),
+            "times must have 3 entries for 3 points, got 2");
+  EXPECT_EQ(message_of([&] {
+              monotone_cubic(as_points({0, 1, 2}), 1, {0, 2, 1});
+            }),
             "times must increase strictly: times[2] = 1 after times[1] = 2");
-  EXPECT_EQ(message_of([&] { monotone_cubic(as_points({0}), 1, {0}); }), "a monotone cubic needs at least 2 points, got 1");
-  EXPECT_EQ(message_of([&] { parse_monotone_method("akima"); }), "unknown monotone method 'akima' (expected 'steffen' or 'pchip')");
+  EXPECT_EQ(message_of([&] { monotone_cubic(as_points({0}), 1, {0}); }),
+            "a monotone cubic needs at least 2 points, got 1");
+  EXPECT_EQ(message_of([&] { parse_monotone_method("akima"); }),
+            "unknown monotone method 'akima' (expected 'steffen' or 'pchip')");
 }
 
 }  // namespace

@@ -4,9 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
-
 #include <glm/geometric.hpp>
+#include <random>
 
 #include "spline_cases.hpp"
 #include "test_support.hpp"
@@ -19,7 +18,6 @@ namespace {
 constexpr double kStep = 1e-5;
 constexpr double kDerivativeTolerance = 1e-5;
 constexpr double kValueTolerance = 1e-12;
-
 
 // Barycentric coordinates of a convex combination of at most 4 random points, recovered by a
 // small least-squares solve (condition ~1e3 for random windows): negative beyond this means outside.
@@ -90,7 +88,9 @@ bool in_convex_hull(const Point& x, const std::vector<Point>& set, int dim) {
   return false;
 }
 
-double max_abs(const Point& p) { return std::max(std::max(std::abs(p.x), std::abs(p.y)), std::max(std::abs(p.z), std::abs(p.w))); }
+double max_abs(const Point& p) {
+  return std::max(std::max(std::abs(p.x), std::abs(p.y)), std::max(std::abs(p.z), std::abs(p.w)));
+}
 
 struct Scenario {
   SplineCase spline;
@@ -263,9 +263,9 @@ TEST(ConvexHullCheck, AcceptsInsideAndRejectsOutside) {
   // The unit tetrahedron's corners, embedded in each dimension's first components.
   const std::vector<Point> corners = {Point(0, 0, 0, 0), Point(1, 0, 0, 0), Point(0, 1, 0, 0), Point(0, 0, 1, 0)};
   EXPECT_TRUE(in_convex_hull(Point(0.2, 0.3, 0.4, 0), corners, 3));
-  EXPECT_FALSE(in_convex_hull(Point(0.4, 0.4, 0.4, 0), corners, 3));   // beyond the face x + y + z = 1
+  EXPECT_FALSE(in_convex_hull(Point(0.4, 0.4, 0.4, 0), corners, 3));    // beyond the face x + y + z = 1
   EXPECT_FALSE(in_convex_hull(Point(0.2, 0.2, 0.2, 0.1), corners, 4));  // off the tetrahedron's 3-space
-  EXPECT_TRUE(in_convex_hull(Point(0.6, 0.3, 0, 0), corners, 2));        // inside the triangle of 3 corners
+  EXPECT_TRUE(in_convex_hull(Point(0.6, 0.3, 0, 0), corners, 2));       // inside the triangle of 3 corners
   EXPECT_FALSE(in_convex_hull(Point(0.6, 0.6, 0, 0), corners, 2));
   EXPECT_TRUE(in_convex_hull(Point(0.5, 0, 0, 0), corners, 1));
   EXPECT_FALSE(in_convex_hull(Point(-0.1, 0, 0, 0), corners, 1));
@@ -275,16 +275,17 @@ INSTANTIATE_TEST_SUITE_P(AllSplines, SplineProperties, ::testing::ValuesIn(all_s
 INSTANTIATE_TEST_SUITE_P(AllSplines, InterpolatingSplines,
                          ::testing::ValuesIn(scenarios_where([](const Scenario& s) { return s.spline.interpolates; })),
                          scenario_name);
-INSTANTIATE_TEST_SUITE_P(AllSplines, SplinesBelowC2,
-                         ::testing::ValuesIn(scenarios_where([](const Scenario& s) { return s.spline.continuity < 2; })),
+INSTANTIATE_TEST_SUITE_P(AllSplines, SplinesBelowC2, ::testing::ValuesIn(scenarios_where([](const Scenario& s) {
+                           return s.spline.continuity < 2;
+                         })),
                          scenario_name);
 INSTANTIATE_TEST_SUITE_P(AllSplines, HullSplines,
                          ::testing::ValuesIn(scenarios_where([](const Scenario& s) { return bool(s.spline.hull); })),
                          scenario_name);
 INSTANTIATE_TEST_SUITE_P(AllSplines, ClosedSplines,
-                         ::testing::ValuesIn(scenarios_where([](const Scenario& s) { return s.closed; })), scenario_name);
-INSTANTIATE_TEST_SUITE_P(AllSplines, NaturalEndSplines,
-                         ::testing::ValuesIn(scenarios_where([](const Scenario& s) {
+                         ::testing::ValuesIn(scenarios_where([](const Scenario& s) { return s.closed; })),
+                         scenario_name);
+INSTANTIATE_TEST_SUITE_P(AllSplines, NaturalEndSplines, ::testing::ValuesIn(scenarios_where([](const Scenario& s) {
                            return !s.closed && s.spline.natural_ends;
                          })),
                          scenario_name);

@@ -33,12 +33,12 @@ std::vector<TimingCase> timing_cases() {
     EaseOptions peak{34.0, 34.0, shape};
     cases.push_back({std::string("ease_peak_") + ease_shape_name(shape), Timing::ease(22.0, 67.0, peak), {34.0}});
     EaseOptions cruise{30.0, 55.0, shape};
-    cases.push_back({std::string("ease_cruise_") + ease_shape_name(shape), Timing::ease(22.0, 67.0, cruise),
-                     {30.0, 55.0}});
+    cases.push_back(
+        {std::string("ease_cruise_") + ease_shape_name(shape), Timing::ease(22.0, 67.0, cruise), {30.0, 55.0}});
     EaseOptions defaults;
     defaults.shape = shape;
-    cases.push_back({std::string("ease_default_") + ease_shape_name(shape), Timing::ease(-3.0, 27.0, defaults),
-                     {7.0, 17.0}});
+    cases.push_back(
+        {std::string("ease_default_") + ease_shape_name(shape), Timing::ease(-3.0, 27.0, defaults), {7.0, 17.0}});
   }
   const std::vector<double> key_frames = {10.0, 14.0, 20.0, 21.0, 30.0, 42.0};
   cases.push_back({"keys", Timing::from_keys(key_frames, {0.0, 0.05, 0.4, 0.4, 0.9, 1.0}), key_frames});
@@ -90,7 +90,8 @@ TEST(Timing, RateAndAccelerationAreDerivatives) {
       EXPECT_NEAR(t.rate(f), rate_fd, kDerivativeTolerance * rate_scale) << c.name << " at " << f;
       if (near_breakpoint(c, f)) continue;
       const double acceleration_fd = (t.rate(f + kStep) - t.rate(f - kStep)) / (2.0 * kStep);
-      EXPECT_NEAR(t.acceleration(f), acceleration_fd, kDerivativeTolerance * acceleration_scale) << c.name << " at " << f;
+      EXPECT_NEAR(t.acceleration(f), acceleration_fd, kDerivativeTolerance * acceleration_scale)
+          << c.name << " at " << f;
     }
   }
 }
@@ -158,10 +159,14 @@ TEST(Timing, NotesExampleEveryShapeRestsAtTheEndsAndPeaksAt34) {
 // [a, d], ramp down over [d, e]; normalized here by its numerically integrated area.
 double ramp_shape(EaseShape shape, double x) {
   switch (shape) {
-    case EaseShape::Sine: return std::sin(kPi * x / 2.0);
-    case EaseShape::Parabolic: return x;
-    case EaseShape::Cubic: return x * x * (3.0 - 2.0 * x);
-    case EaseShape::Quintic: return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
+    case EaseShape::Sine:
+      return std::sin(kPi * x / 2.0);
+    case EaseShape::Parabolic:
+      return x;
+    case EaseShape::Cubic:
+      return x * x * (3.0 - 2.0 * x);
+    case EaseShape::Quintic:
+      return x * x * x * (x * (6.0 * x - 15.0) + 10.0);
   }
   return 0.0;
 }
@@ -276,22 +281,37 @@ void expect_error(const std::function<void()>& build, const std::string& fragmen
 TEST(Timing, InconsistentInputSaysWhich) {
   expect_error([] { Timing::constant(10.0, 10.0); }, "end must come after start: start = 10, end = 10");
   expect_error([] { Timing::ease(67.0, 22.0); }, "end must come after start");
-  expect_error([] { Timing::ease(22.0, 67.0, EaseOptions{40.0, 30.0, EaseShape::Sine}); },
-               "accel_end must not come after decel_start: accel_end = 40, decel_start = 30");
-  expect_error([] { Timing::ease(22.0, 67.0, EaseOptions{70.0, std::nullopt, EaseShape::Sine}); },
-               "accel_end must lie in [start, end] = [22, 67], got 70");
-  expect_error([] { Timing::ease(22.0, 67.0, EaseOptions{std::nullopt, 10.0, EaseShape::Sine}); },
-               "decel_start must lie in [start, end]");
+  expect_error(
+      [] {
+        Timing::ease(22.0, 67.0, EaseOptions{40.0, 30.0, EaseShape::Sine});
+      },
+      "accel_end must not come after decel_start: accel_end = 40, decel_start = 30");
+  expect_error(
+      [] {
+        Timing::ease(22.0, 67.0, EaseOptions{70.0, std::nullopt, EaseShape::Sine});
+      },
+      "accel_end must lie in [start, end] = [22, 67], got 70");
+  expect_error(
+      [] {
+        Timing::ease(22.0, 67.0, EaseOptions{std::nullopt, 10.0, EaseShape::Sine});
+      },
+      "decel_start must lie in [start, end]");
   expect_error([] { parse_ease_shape("linear"); }, "unknown ease shape 'linear'");
-  expect_error([] { Timing::from_keys({0.0, 1.0, 2.0}, {0.0, 0.6, 0.5}); },
-               "fractions must not decrease (the object cannot move backwards along the path): fractions[2] = 0.5");
+  expect_error(
+      [] {
+        Timing::from_keys({0.0, 1.0, 2.0}, {0.0, 0.6, 0.5});
+      },
+      "fractions must not decrease (the object cannot move backwards along the path): fractions[2] = 0.5");
   expect_error([] { Timing::from_keys({0.0, 1.0}, {0.1, 1.0}); }, "fractions must start at 0");
   expect_error([] { Timing::from_keys({0.0, 1.0}, {0.0, 0.9}); }, "fractions must end at 1");
   expect_error([] { Timing::from_keys({0.0, 1.0, 1.0}, {0.0, 0.5, 1.0}); }, "frames must increase strictly");
   expect_error([] { Timing::from_keys({0.0, 1.0}, {0.0, 0.5, 1.0}); }, "same length");
   expect_error([] { Timing::from_keys({0.0}, {0.0}); }, "at least 2 keys");
-  expect_error([] { Timing::from_speed({0.0, 1.0, 2.0}, {1.0, -0.5, 1.0}); },
-               "speeds must be >= 0 (speed along the path, relative), got speeds[1] = -0.5");
+  expect_error(
+      [] {
+        Timing::from_speed({0.0, 1.0, 2.0}, {1.0, -0.5, 1.0});
+      },
+      "speeds must be >= 0 (speed along the path, relative), got speeds[1] = -0.5");
   expect_error([] { Timing::from_speed({0.0, 1.0}, {0.0, 0.0}); }, "speeds must not all be zero");
   expect_error([] { Timing::from_speed({0.0, 1.0}, {0.0, std::nan("")}); }, "speeds[1] must be finite");
   expect_error([] { Timing::constant(0.0, 1.0).fraction(std::nan("")); }, "frame must not be NaN");

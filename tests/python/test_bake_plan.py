@@ -30,8 +30,10 @@ def line(length=10.0):
 # ---- options ---------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("name, value", [("timing", "FAST"), ("ease_shape", "bounce"), ("orientation", "UP"),
-                                         ("forward_axis", "W"), ("source", "MESH")])
+@pytest.mark.parametrize(
+    "name, value",
+    [("timing", "FAST"), ("ease_shape", "bounce"), ("orientation", "UP"), ("forward_axis", "W"), ("source", "MESH")],
+)
 def test_bake_options_name_the_bad_choice(name, value):
     with pytest.raises(ValueError, match=f"{name} must be one of .*got '{value}'"):
         BakeOptions(**{name: value})
@@ -67,8 +69,9 @@ def test_frames_default_to_the_keys_or_the_scene():
     np.testing.assert_array_equal(bake.bake_frames(keyed(), BakeOptions(step=10.0)), [1.0, 11.0, 21.0, 31.0, 41.0])
     curve_source = PathSource("Mover", curve=line(), scene_range=(5.0, 8.0))
     np.testing.assert_array_equal(bake.bake_frames(curve_source, BakeOptions(source="CURVE")), [5.0, 6.0, 7.0, 8.0])
-    np.testing.assert_array_equal(bake.bake_frames(keyed(), BakeOptions(frame_start=3, frame_end=4, step=0.5)),
-                                  [3.0, 3.5, 4.0])
+    np.testing.assert_array_equal(
+        bake.bake_frames(keyed(), BakeOptions(frame_start=3, frame_end=4, step=0.5)), [3.0, 3.5, 4.0]
+    )
 
 
 def test_frames_refuse_an_empty_or_huge_range():
@@ -153,21 +156,26 @@ def test_world_path_goes_into_a_moving_parent_space():
     frames = bake.bake_frames(source, options)
     motion = bake.plan_motion(source, options, frames)
     parents = np.tile(np.eye(4), (len(frames), 1, 1))
-    parents[:, 1, 3] = frames            # the parent slides along +Y
+    parents[:, 1, 3] = frames  # the parent slides along +Y
     turn = Rotation.from_euler("z", 90, degrees=True).as_matrix()
-    parents[:, :3, :3] = turn            # and is turned 90 degrees about Z
+    parents[:, :3, :3] = turn  # and is turned 90 degrees about Z
     state = ObjectState(rotation_mode="QUATERNION", delta_location=(0.0, 0.0, 1.0))
     plan = bake.plan_channels(motion, state, options, parents)
     world = motion.positions
-    expected = np.einsum("ij,fj->fi", turn.T, world - np.column_stack([np.zeros_like(frames), frames,
-                                                                       np.zeros_like(frames)])) - [0.0, 0.0, 1.0]
+    expected = np.einsum(
+        "ij,fj->fi", turn.T, world - np.column_stack([np.zeros_like(frames), frames, np.zeros_like(frames)])
+    ) - [0.0, 0.0, 1.0]
     np.testing.assert_allclose(plan.channels["location"], expected, atol=1e-12)
     # World orientation = parent turn @ local: local turns -90 degrees about Z (forward X along world +X).
     local = Rotation.from_quat(plan.channels["rotation_quaternion"][:, [1, 2, 3, 0]])
-    np.testing.assert_allclose((Rotation.from_matrix(turn) * local).apply([1.0, 0.0, 0.0]),
-                               np.tile([1.0, 0.0, 0.0], (len(frames), 1)), atol=1e-12)
+    np.testing.assert_allclose(
+        (Rotation.from_matrix(turn) * local).apply([1.0, 0.0, 0.0]),
+        np.tile([1.0, 0.0, 0.0], (len(frames), 1)),
+        atol=1e-12,
+    )
     assert plan.summary.channels == ["location[0]", "location[1]", "location[2]"] + [
-        f"rotation_quaternion[{i}]" for i in range(4)]
+        f"rotation_quaternion[{i}]" for i in range(4)
+    ]
 
 
 def test_euler_channels_stay_near_the_current_angles():

@@ -48,9 +48,13 @@ def test_bspline_keeps_the_end_keys():
 def _keys(frames, values, select=None, interpolation=keyframes.INTERPOLATION_BEZIER):
     co = np.column_stack([frames, values]).astype(np.float64)
     n = len(co)
-    return keyframes.Keys(co, co - [1.0, 0.0], co + [1.0, 0.0],
-                          np.ones(n, dtype=bool) if select is None else np.asarray(select),
-                          np.full(n, interpolation, dtype=np.int32))
+    return keyframes.Keys(
+        co,
+        co - [1.0, 0.0],
+        co + [1.0, 0.0],
+        np.ones(n, dtype=bool) if select is None else np.asarray(select),
+        np.full(n, interpolation, dtype=np.int32),
+    )
 
 
 def test_planned_handles_make_blenders_evaluation_the_natural_spline_of_scipy():
@@ -61,8 +65,9 @@ def test_planned_handles_make_blenders_evaluation_the_natural_spline_of_scipy():
     plan = keyframes.plan_interpolation(_keys(frames, values), InterpolateOptions(method="NATURAL", scope="ALL"))
     assert plan.changed.all() and plan.keys_changed == 6 and plan.bakes == []
     t = np.linspace(1.0, 22.0, 2001)
-    np.testing.assert_allclose(keyframes.evaluate_keys(plan.keys, t), CubicSpline(frames, values, bc_type="natural")(t),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        keyframes.evaluate_keys(plan.keys, t), CubicSpline(frames, values, bc_type="natural")(t), atol=1e-12
+    )
 
 
 def test_planning_copies_the_keys_and_acts_on_selected_runs_only():
@@ -74,15 +79,15 @@ def test_planning_copies_the_keys_and_acts_on_selected_runs_only():
     np.testing.assert_array_equal(keys.handle_right, before)  # the input is not modified
     np.testing.assert_array_equal(plan.changed, [True, True, True, False, False, True, True, False])
     np.testing.assert_array_equal(plan.keys.handle_right[3:5], before[3:5])
-    assert keyframes.plan_interpolation(_keys(frames, values, select=[False, True] * 4),
-                                        InterpolateOptions()) is None
+    assert keyframes.plan_interpolation(_keys(frames, values, select=[False, True] * 4), InterpolateOptions()) is None
 
 
 def test_planned_bake_keeps_the_stretch_ends():
     frames = np.array([0.0, 2.0, 6.0])
-    plan = keyframes.plan_interpolation(_keys(frames, [0.0, 1.0, 0.0]),
-                                        InterpolateOptions(method="MONOTONE", scope="ALL", output="BAKE", step=0.5))
-    (sample, values), = plan.bakes
+    plan = keyframes.plan_interpolation(
+        _keys(frames, [0.0, 1.0, 0.0]), InterpolateOptions(method="MONOTONE", scope="ALL", output="BAKE", step=0.5)
+    )
+    ((sample, values),) = plan.bakes
     np.testing.assert_array_equal(sample, np.arange(0.0, 6.5, 0.5))
     assert plan.keys_changed == len(sample) - 2
     assert np.all(values <= 1.0) and np.all(values >= 0.0)
@@ -90,8 +95,10 @@ def test_planned_bake_keeps_the_stretch_ends():
 
 def test_planning_errors_name_the_stretch():
     with pytest.raises(ValueError, match="keys 0..2: .*float32"):
-        keyframes.plan_interpolation(_keys([20000.0, 20000.5, 20001.0], [0.0, 1.0, 0.0]),
-                                     InterpolateOptions(scope="ALL", output="BAKE", step=0.001))
+        keyframes.plan_interpolation(
+            _keys([20000.0, 20000.5, 20001.0], [0.0, 1.0, 0.0]),
+            InterpolateOptions(scope="ALL", output="BAKE", step=0.001),
+        )
 
 
 def test_bulk_evaluation_extrapolates_as_blender_does():

@@ -13,7 +13,7 @@ def bezier_values(segments, boundaries, t):
     k = np.clip(np.searchsorted(boundaries, t, side="right") - 1, 0, len(segments) - 1)
     u = ((t - boundaries[k]) / (boundaries[k + 1] - boundaries[k]))[:, None]
     b = segments[k]
-    return ((1 - u) ** 3 * b[:, 0] + 3 * u * (1 - u) ** 2 * b[:, 1] + 3 * u**2 * (1 - u) * b[:, 2] + u**3 * b[:, 3])
+    return (1 - u) ** 3 * b[:, 0] + 3 * u * (1 - u) ** 2 * b[:, 1] + 3 * u**2 * (1 - u) * b[:, 2] + u**3 * b[:, 3]
 
 
 @pytest.mark.parametrize("order", [2, 3, 4])
@@ -45,22 +45,28 @@ def test_cyclic_chain_closes_smoothly():
     np.testing.assert_allclose(segments[-1, 3] - segments[-1, 2], segments[0, 1] - segments[0, 0], atol=1e-12)
 
 
-@pytest.mark.parametrize("weights, order, message", [
-    (np.array([1, 1, 2.0, 1, 1]), 4, "point 2 has weight 2"),
-    (np.ones(5), 5, "order 5 is not a cubic"),
-    (np.ones(5), 1, "order 1 is not a cubic"),
-])
+@pytest.mark.parametrize(
+    "weights, order, message",
+    [
+        (np.array([1, 1, 2.0, 1, 1]), 4, "point 2 has weight 2"),
+        (np.ones(5), 5, "order 5 is not a cubic"),
+        (np.ones(5), 1, "order 1 is not a cubic"),
+    ],
+)
 def test_unsupported_input_is_refused(weights, order, message):
     with pytest.raises(ValueError, match=message):
         nurbs.bezier_chain(RNG.normal(size=(5, 3)), weights, order)
 
 
-@pytest.mark.parametrize("count, order, flags, message", [
-    (1, 2, {}, "at least two points"),
-    (3, 4, {}, "order 4 needs at least 4 points"),
-    (5, 3, dict(bezier=True, cyclic=True), "needs 1 more point"),
-    (4, 4, dict(bezier=True), "needs 1 more point"),
-])
+@pytest.mark.parametrize(
+    "count, order, flags, message",
+    [
+        (1, 2, {}, "at least two points"),
+        (3, 4, {}, "order 4 needs at least 4 points"),
+        (5, 3, dict(bezier=True, cyclic=True), "needs 1 more point"),
+        (4, 4, dict(bezier=True), "needs 1 more point"),
+    ],
+)
 def test_blenders_validity_rule(count, order, flags, message):
     with pytest.raises(ValueError, match=message):
         nurbs.validate(count, order, **flags)

@@ -16,8 +16,12 @@ from pathpace.core.splines import CatmullRom
 from pathpace.core.timing import Timing
 
 RNG = np.random.default_rng(20270105)
-SMOOTH = [("squad", {}), ("catmull_rom", {}), ("catmull_rom", {"tension": 0.3}),
-          ("kochanek_bartels", {"tension": -0.2, "bias": 0.4})]
+SMOOTH = [
+    ("squad", {}),
+    ("catmull_rom", {}),
+    ("catmull_rom", {"tension": 0.3}),
+    ("kochanek_bartels", {"tension": -0.2, "bias": 0.4}),
+]
 ALL = [("slerp", {})] + SMOOTH
 
 
@@ -38,8 +42,15 @@ def hamilton(a, b):
     """Plain numpy Hamilton product of (..., 4) (w, x, y, z) arrays, no normalization."""
     w1, x1, y1, z1 = np.moveaxis(a, -1, 0)
     w2, x2, y2, z2 = np.moveaxis(b, -1, 0)
-    return np.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], axis=-1)
+    return np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=-1,
+    )
 
 
 def pure(v):
@@ -64,6 +75,7 @@ def uneven_times(n, seed=0):
 
 # ---- convention -------------------------------------------------------------------------------
 
+
 def test_rotate_is_scipys_active_rotation():
     q = wxyz(Rotation.random(50, random_state=1)) * RNG.uniform(0.2, 3.0, (50, 1))  # any norm
     v = RNG.normal(size=(50, 3))
@@ -86,7 +98,9 @@ def test_composition_law_and_inverse_in_the_blender_convention():
     np.testing.assert_allclose(compose(q, p), hamilton(q, p), atol=1e-15)
     # The inverse rotation is the conjugate.
     np.testing.assert_allclose(rotate(conjugate(q), rotate(q, v)), v, atol=1e-13)
-    np.testing.assert_allclose(scipy_rotation(conjugate(q)).as_matrix(), scipy_rotation(q).inv().as_matrix(), atol=1e-13)
+    np.testing.assert_allclose(
+        scipy_rotation(conjugate(q)).as_matrix(), scipy_rotation(q).inv().as_matrix(), atol=1e-13
+    )
     # The order matters (the law is not vacuous).
     assert np.min(np.linalg.norm(rotate(compose(p, q), v) - rotate(q, rotate(p, v)), axis=-1)) > 1e-6
 
@@ -130,6 +144,7 @@ def test_make_sign_continuous_works_along_the_second_to_last_axis():
 
 
 # ---- rotation splines -------------------------------------------------------------------------
+
 
 def test_shapes_and_properties():
     spline = RotationSpline(walk_keys(5), uneven_times(5), method="catmull_rom")
@@ -192,6 +207,7 @@ def test_bad_keys_raise_value_errors_naming_them():
 
 # ---- constant angular speed and retiming ------------------------------------------------------
 
+
 @pytest.mark.parametrize("method,options", ALL)
 def test_angle_reparametrization_turns_at_constant_angular_speed(method, options):
     times = uneven_times(6, seed=17)
@@ -209,6 +225,7 @@ def test_angle_reparametrization_turns_at_constant_angular_speed(method, options
     dense = spline.evaluate(np.union1d(np.linspace(times[0], times[-1], 50001), times))  # no chord cuts a key
     chords = (scipy_rotation(dense[1:]) * scipy_rotation(dense[:-1]).inv()).magnitude()
     assert spline.total_angle == pytest.approx(np.sum(chords), rel=1e-6)
+
     # Equal fractions, equal turns: no step's chord angle exceeds its arc, and most equal it up to
     # the chord's O(step^2) shortfall -- where equal steps in t turn by very different angles.
     def step_angles(q):
@@ -244,8 +261,9 @@ def test_retimed_rotation_follows_the_timing_by_angle():
     np.testing.assert_allclose(q, spline.evaluate_at_fraction(timing.fraction(frames)), atol=0)
     assert np.max(sign_distance(q[:11], spline.keys[0])) < 1e-12
     assert np.max(sign_distance(q[70:], spline.keys[-1])) < 1e-12
-    np.testing.assert_allclose(spline.angle(retimed.parameter(frames)), timing.fraction(frames) * spline.total_angle,
-                               atol=1e-10)
+    np.testing.assert_allclose(
+        spline.angle(retimed.parameter(frames)), timing.fraction(frames) * spline.total_angle, atol=1e-10
+    )
     assert retimed(40.0).shape == (4,)
     with pytest.raises(TypeError, match="fraction"):
         spline.retimed(object())
@@ -253,14 +271,18 @@ def test_retimed_rotation_follows_the_timing_by_angle():
 
 # ---- frames along paths -----------------------------------------------------------------------
 
+
 def test_tangent_frames_pass_the_axes_and_world_up_through():
     world_up = np.array([0.2, 0.1, 1.0])
     curve = CatmullRom(RNG.normal(size=(6, 3)) * 2, alpha=0.5)
     t = np.linspace(*curve.domain, 333)
     tangent = curve.evaluate(t, 1)
     tangent /= np.linalg.norm(tangent, axis=-1, keepdims=True)
-    for forward, up, f_local, u_local in (("Y", "Z", [0, 1, 0], [0, 0, 1]), ("-Z", "Y", [0, 0, -1], [0, 1, 0]),
-                                          ("X", "-Y", [1, 0, 0], [0, -1, 0])):
+    for forward, up, f_local, u_local in (
+        ("Y", "Z", [0, 1, 0], [0, 0, 1]),
+        ("-Z", "Y", [0, 0, -1], [0, 1, 0]),
+        ("X", "-Y", [1, 0, 0], [0, -1, 0]),
+    ):
         q = path_frames(curve, t, forward=forward, up=up, world_up=world_up)
         F, U = rotate(q, f_local), rotate(q, u_local)
         np.testing.assert_allclose(F, tangent, atol=1e-12)
@@ -317,13 +339,14 @@ def test_motion_path_frames_take_frames_and_bank_by_speed_per_frame():
     np.testing.assert_array_equal(path_frames(path.native, frames), path_frames(path, frames))  # the native object too
     q = path_frames(path, frames, mode="minimal_twist", bank=3.0, max_bank=1.0)
     tangent = curve.evaluate(u, 1)
-    np.testing.assert_allclose(rotate(q, [0, 1, 0]), tangent / np.linalg.norm(tangent, axis=-1, keepdims=True),
-                               atol=1e-12)  # also at rest (frame 1)
+    np.testing.assert_allclose(
+        rotate(q, [0, 1, 0]), tangent / np.linalg.norm(tangent, axis=-1, keepdims=True), atol=1e-12
+    )  # also at rest (frame 1)
     d1, d2 = curve.evaluate(u, 1), curve.evaluate(u, 2)
     kappa = np.cross(d1, d2)[:, 2] / np.linalg.norm(d1, axis=-1) ** 3
     speed = np.linalg.norm(path.velocity(frames), axis=-1)
     angles = roll_angles(path, frames, mode="minimal_twist", bank=3.0, max_bank=1.0)
-    np.testing.assert_allclose(angles, np.clip(3.0 * kappa * speed ** 2, -1.0, 1.0), atol=1e-12)
+    np.testing.assert_allclose(angles, np.clip(3.0 * kappa * speed**2, -1.0, 1.0), atol=1e-12)
     assert np.max(np.abs(angles)) > 0.01  # the speeds per frame are small: the check is not 0 = 0
 
 

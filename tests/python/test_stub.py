@@ -19,8 +19,12 @@ def test_stub_is_in_step_with_the_module(tmp_path):
         pytest.fail(f"pybind11-stubgen is not installed next to {sys.executable} (tools/deps installs it)")
     package_parent = str(Path(pathpace.__file__).resolve().parents[1])
     env = dict(os.environ, PYTHONPATH=package_parent)
-    subprocess.run([str(stubgen), "pathpace._native", "-o", str(tmp_path), "--numpy-array-use-type-var"],
-                   check=True, env=env, capture_output=True)
+    subprocess.run(
+        [str(stubgen), "pathpace._native", "-o", str(tmp_path), "--numpy-array-use-type-var"],
+        check=True,
+        env=env,
+        capture_output=True,
+    )
     generated = (tmp_path / "pathpace" / "_native.pyi").read_text()
     committed = (REPO / "addon" / "_native.pyi").read_text()
     assert generated == committed, "addon/_native.pyi is out of step with the module: run tools/stubs"

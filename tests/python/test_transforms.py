@@ -39,8 +39,9 @@ def test_euler_matches_scipy_extrinsic_order(order):
     assert angles.shape == (300, 3)
     # Blender's "XYZ" rotates about X first, about fixed axes: scipy's extrinsic "xyz".
     per_axis = np.column_stack([angles[:, "XYZ".index(axis)] for axis in order])
-    np.testing.assert_allclose(Rotation.from_euler(order.lower(), per_axis).as_matrix(), rotations.as_matrix(),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        Rotation.from_euler(order.lower(), per_axis).as_matrix(), rotations.as_matrix(), atol=1e-12
+    )
     same_rotation(transforms.euler_to_quaternions(angles, order), wxyz(rotations))
 
 
@@ -61,8 +62,9 @@ def test_axis_angle_matches_scipys_rotation_vectors():
     axis_angle = transforms.quaternions_to_axis_angle(q)
     assert axis_angle.shape == (50, 4)
     rotvec = axis_angle[:, :1] * axis_angle[:, 1:]
-    np.testing.assert_allclose(Rotation.from_rotvec(rotvec).as_matrix(), Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix(),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        Rotation.from_rotvec(rotvec).as_matrix(), Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix(), atol=1e-12
+    )
     same_rotation(transforms.axis_angle_to_quaternions(axis_angle), q)
     identity = transforms.quaternions_to_axis_angle(np.array([[1.0, 0, 0, 0]]))
     np.testing.assert_allclose(identity, [[0.0, 0.0, 1.0, 0.0]])  # Blender's default axis

@@ -1,8 +1,9 @@
 """The version lives in blender_manifest.toml; bl_info (legacy add-ons) and CMake follow it."""
 
 import re
-import tomllib
 from pathlib import Path
+
+import tomllib
 
 import pathpace
 

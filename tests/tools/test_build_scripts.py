@@ -40,8 +40,9 @@ def project(tmp_path):
 
 def run(project, script):
     root, env = project
-    return subprocess.run([str(root / "tools" / script)], cwd=root, env=env, capture_output=True, text=True,
-                          timeout=300)
+    return subprocess.run(
+        [str(root / "tools" / script)], cwd=root, env=env, capture_output=True, text=True, timeout=300
+    )
 
 
 def test_a_compile_error_fails_the_build_and_stops_the_tests(project):

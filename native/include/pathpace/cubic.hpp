@@ -17,10 +17,9 @@
 
 #include <array>
 #include <cstddef>
+#include <glm/vec4.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec4.hpp>
 
 #include "pathpace/names.hpp"
 
@@ -58,8 +57,7 @@ CubicSegment bezier_segment(const Point& b0, const Point& b1, const Point& b2, c
 class PiecewiseCubic {
  public:
   // knots.size() == segments.size() + 1, knots strictly increasing, dimension 1..4.
-  PiecewiseCubic(std::vector<double> knots, std::vector<CubicSegment> segments, int dimension,
-                 bool closed = false);
+  PiecewiseCubic(std::vector<double> knots, std::vector<CubicSegment> segments, int dimension, bool closed = false);
 
   // C1 Hermite interpolation: value points[i] and tangent tangents[i] (dP/dt) at knots[i].
   static PiecewiseCubic from_hermite(const std::vector<double>& knots, const std::vector<Point>& points,

@@ -4,14 +4,13 @@
 #pragma once
 
 #include <cmath>
+#include <glm/vec4.hpp>
 #include <iomanip>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <glm/vec4.hpp>
 
 namespace pathpace {
 
@@ -38,8 +37,7 @@ inline void require_finite(double value, const char* name) {
 inline void require_finite_points(const std::vector<glm::dvec4>& points, int dimension, const char* name) {
   for (std::size_t i = 0; i < points.size(); ++i)
     for (int d = 0; d < dimension; ++d)
-      if (!std::isfinite(points[i][d]))
-        fail(name, "[", i, "][", d, "] must be finite, got ", points[i][d]);
+      if (!std::isfinite(points[i][d])) fail(name, "[", i, "][", d, "] must be finite, got ", points[i][d]);
 }
 
 inline void require_dimension(int dimension) {
@@ -55,8 +53,8 @@ inline void require_strictly_increasing(const std::vector<double>& times, const 
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!std::isfinite(times[i])) fail(name, "[", i, "] must be finite, got ", times[i]);
     if (i > 0 && !(times[i] > times[i - 1]))
-      fail(name, " must increase strictly: ", name, "[", i, "] = ", times[i], " after ", name, "[",
-           i - 1, "] = ", times[i - 1]);
+      fail(name, " must increase strictly: ", name, "[", i, "] = ", times[i], " after ", name, "[", i - 1,
+           "] = ", times[i - 1]);
   }
 }
 

@@ -12,11 +12,10 @@
 // the previous sample wins, so a baked Euler channel never jumps by 2 pi.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <string>
+#include <vector>
 
 namespace pathpace {
 

@@ -80,8 +80,8 @@ const char* frame_mode_name(FrameMode mode);
 // The object's local axes, named as in Blender's Follow Path.
 enum class Axis { X, NegativeX, Y, NegativeY, Z, NegativeZ };
 
-inline constexpr Named<Axis> kAxisNames[] = {{Axis::X, "X"}, {Axis::NegativeX, "-X"}, {Axis::Y, "Y"},
-                                             {Axis::NegativeY, "-Y"}, {Axis::Z, "Z"}, {Axis::NegativeZ, "-Z"}};
+inline constexpr Named<Axis> kAxisNames[] = {{Axis::X, "X"},          {Axis::NegativeX, "-X"}, {Axis::Y, "Y"},
+                                             {Axis::NegativeY, "-Y"}, {Axis::Z, "Z"},          {Axis::NegativeZ, "-Z"}};
 
 // Parses an axis name; throws "unknown <what> axis 'W' (expected 'X', '-X', ...)".
 Axis parse_axis(const std::string& name, const char* what);
@@ -109,8 +109,8 @@ FrameVectors tangent_frames(const std::vector<Vec3>& d1, const Vec3& world_up);
 
 // Rotation-minimizing frames along the samples. For closed runs, *twist_per_length (if given)
 // receives the correction's rate phi / L (radians per unit length) that closes the loop; 0 when open.
-FrameVectors minimal_twist_frames(const std::vector<Vec3>& positions, const std::vector<Vec3>& d1,
-                                  const Vec3& world_up, bool closed, double* twist_per_length = nullptr);
+FrameVectors minimal_twist_frames(const std::vector<Vec3>& positions, const std::vector<Vec3>& d1, const Vec3& world_up,
+                                  bool closed, double* twist_per_length = nullptr);
 
 // One double-reflection step: the unit normal r0 at (x0, unit tangent t0) carried to (x1, unit
 // tangent t1); the result is unit and normal to t1.
@@ -139,8 +139,7 @@ FrameVectors path_frame_vectors(FrameMode mode, const std::vector<Vec3>& positio
 // positive angle leans toward the left of travel, i.e. always into the turn. speeds: |dx/dtime|
 // in whatever time unit the caller animates in (units per frame for a motion path).
 std::vector<double> bank_angles(const std::vector<Vec3>& d1, const std::vector<Vec3>& d2,
-                                const std::vector<double>& speeds, const Vec3& world_up, double bank,
-                                double max_bank);
+                                const std::vector<double>& speeds, const Vec3& world_up, double bank, double max_bank);
 
 // Centered Gaussian smoothing of samples over parameters t (non-decreasing): the window spans
 // `width` (+-width/2 around each sample) with standard deviation width/6, each neighbour weighted
@@ -161,9 +160,9 @@ struct PathFrameOptions {
   Axis forward = Axis::Y;  // the local axis put on the unit tangent
   Axis up = Axis::Z;       // the local axis put on the frame's up vector (another axis)
   Vec3 world_up{0.0, 0.0, 1.0};
-  double bank = 0.0;                            // see bank_angles
-  double max_bank = kPi / 4.0;                  // 45 degrees
-  double bank_smoothing = 0.0;                  // window width in units of the samples (smooth_samples)
+  double bank = 0.0;                                       // see bank_angles
+  double max_bank = kPi / 4.0;                             // 45 degrees
+  double bank_smoothing = 0.0;                             // window width in units of the samples (smooth_samples)
   int minimal_twist_steps = kMinimalTwistStepsPerSegment;  // grid steps per segment, >= 1
 };
 

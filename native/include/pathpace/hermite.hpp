@@ -29,7 +29,7 @@ PiecewiseCubic hermite(const std::vector<Point>& points, const std::vector<Point
 // knot; closed: one per point, segment S-1 ends at points[0]); incoming[0] and outgoing[N-1]
 // of an open curve are unused. Internal sizes are checked; the values are the caller's to validate.
 PiecewiseCubic hermite_one_sided(const std::vector<double>& knots, const std::vector<Point>& points,
-                                 const std::vector<Point>& incoming, const std::vector<Point>& outgoing,
-                                 int dimension, bool closed);
+                                 const std::vector<Point>& incoming, const std::vector<Point>& outgoing, int dimension,
+                                 bool closed);
 
 }  // namespace pathpace

@@ -14,12 +14,11 @@
 // TCB tools use them): arriving (1-T)(1-C)(1+B)/2 (p_i - p_{i-1}) + (1-T)(1+C)(1-B)/2 (p_{i+1} - p_i),
 // leaving (1-T)(1+C)(1+B)/2 (p_i - p_{i-1}) + (1-T)(1-C)(1-B)/2 (p_{i+1} - p_i). C = -1 makes each
 // side of a key follow its own chord, so every segment is straight ("box corners"); the rotation
-// splines (rotation.hpp) use the same signs. For uneven knots the paper rescales TS_i, TD_i by 2 h_i / (h_{i-1} + h_i) and
-// 2 h_{i-1} / (h_{i-1} + h_i) (its eq. 12), which at T = C = B = 0 gives the chord average
-// (p_{i+1} - p_{i-1}) / (t_{i+1} - t_{i-1}). PathPace keeps the paper's TCB factors but weights the
-// one-sided slopes like Barry-Goldman, so that T = C = B = 0 is exactly this project's Catmull-Rom
-// tangent (barry_goldman_tangent = w_in v_in + w_out v_out, the derivative at t_i of the parabola
-// through the three keys) for every knot sequence.
+// splines (rotation.hpp) use the same signs. For uneven knots the paper rescales TS_i, TD_i by 2 h_i / (h_{i-1} + h_i)
+// and 2 h_{i-1} / (h_{i-1} + h_i) (its eq. 12), which at T = C = B = 0 gives the chord average (p_{i+1} - p_{i-1}) /
+// (t_{i+1} - t_{i-1}). PathPace keeps the paper's TCB factors but weights the one-sided slopes like Barry-Goldman, so
+// that T = C = B = 0 is exactly this project's Catmull-Rom tangent (barry_goldman_tangent = w_in v_in + w_out v_out,
+// the derivative at t_i of the parabola through the three keys) for every knot sequence.
 //
 // T = C = 0 with any B keeps m^in = m^out (C1); C != 0 breaks the tangent (C0 corner); T = 1 gives
 // zero tangents. Usual ranges are [-1, 1]; any finite value is accepted.

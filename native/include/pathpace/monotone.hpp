@@ -37,7 +37,7 @@ enum class MonotoneMethod {
 
 // The option names, in this order everywhere (exported to Python as option_names["monotone_method"]).
 inline constexpr Named<MonotoneMethod> kMonotoneMethodNames[] = {{MonotoneMethod::Steffen, "steffen"},
-                                                                {MonotoneMethod::Pchip, "pchip"}};
+                                                                 {MonotoneMethod::Pchip, "pchip"}};
 
 // Parses "steffen" / "pchip"; throws naming the unknown value.
 MonotoneMethod parse_monotone_method(const std::string& name);

@@ -27,12 +27,12 @@ inline constexpr double kStationarySpeedFraction = 1e-12;
 
 struct MotionSample {
   double frame = 0.0;
-  double parameter = 0.0;     // curve parameter t (parameter units)
-  double distance = 0.0;      // arc length covered, L phi (distance units)
-  double speed = 0.0;         // L phi' (distance units per frame)
-  Point position{0.0};        // P(t)
-  Point velocity{0.0};        // dP/df (units per frame)
-  Point acceleration{0.0};    // d2P/df2 (units per frame^2)
+  double parameter = 0.0;   // curve parameter t (parameter units)
+  double distance = 0.0;    // arc length covered, L phi (distance units)
+  double speed = 0.0;       // L phi' (distance units per frame)
+  Point position{0.0};      // P(t)
+  Point velocity{0.0};      // dP/df (units per frame)
+  Point acceleration{0.0};  // d2P/df2 (units per frame^2)
 };
 
 // What a bulk query writes per frame: width dimension() for the vector quantities, 1 otherwise.

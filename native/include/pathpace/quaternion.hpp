@@ -24,12 +24,11 @@
 #pragma once
 
 #include <cstddef>
-#include <vector>
-
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 namespace pathpace {
 

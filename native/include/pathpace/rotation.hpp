@@ -131,15 +131,15 @@ class RotationSpline {
   struct Locus {  // where a parameter falls
     std::size_t segment;
     double u;
-    bool held;      // outside an open spline's domain: end orientation held, omega = 0
-    double sign;    // closed: -1 on periods that run from -q_0
-    long periods;   // closed: whole periods between t_begin and t
+    bool held;     // outside an open spline's domain: end orientation held, omega = 0
+    double sign;   // closed: -1 on periods that run from -q_0
+    long periods;  // closed: whole periods between t_begin and t
   };
 
   Locus locate(double t) const;
   Jet segment_jet(std::size_t k, double u) const;
   double speed(std::size_t k, double u) const;  // |omega| at u of segment k
-  struct AngleSpeed {  // the speed integral's integrand: |omega| h_k, per unit u of segment k
+  struct AngleSpeed {                           // the speed integral's integrand: |omega| h_k, per unit u of segment k
     const RotationSpline* spline;
     double operator()(std::size_t k, double u) const;
   };

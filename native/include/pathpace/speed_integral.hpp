@@ -182,8 +182,8 @@ class SpeedIntegral {
   std::vector<std::size_t> interval_segment_;
   std::vector<double> interval_u_;
   std::vector<double> interval_end_u_;
-  std::vector<double> interval_t_{0.0};   // size J + 1
-  std::vector<double> cumulative_{0.0};   // size J + 1, cumulative_.back() = total
+  std::vector<double> interval_t_{0.0};  // size J + 1
+  std::vector<double> cumulative_{0.0};  // size J + 1, cumulative_.back() = total
 };
 
 // ---- implementation ---------------------------------------------------------------------------
@@ -228,7 +228,8 @@ SpeedIntegral::SpeedIntegral(std::vector<double> knots, const Speed& speed, cons
   cumulative_.assign(1, 0.0);
   for (std::size_t k = 0; k < segments; ++k) {
     const std::vector<double>& edges = pieces[k];
-    for (std::size_t p = 0; p + 1 < edges.size(); ++p) subdivide(speed, k, edges[p], edges[p + 1], whole[k][p], 0, estimate);
+    for (std::size_t p = 0; p + 1 < edges.size(); ++p)
+      subdivide(speed, k, edges[p], edges[p + 1], whole[k][p], 0, estimate);
   }
   interval_t_.back() = knots_.back();  // exact end, not t_k + 1 * h_k rounded
 }

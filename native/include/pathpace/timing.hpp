@@ -36,9 +36,9 @@ enum class EaseShape {
 
 // The option names, in this order everywhere (exported to Python as option_names["ease_shape"]).
 inline constexpr Named<EaseShape> kEaseShapeNames[] = {{EaseShape::Sine, "sine"},
-                                                      {EaseShape::Parabolic, "parabolic"},
-                                                      {EaseShape::Cubic, "cubic"},
-                                                      {EaseShape::Quintic, "quintic"}};
+                                                       {EaseShape::Parabolic, "parabolic"},
+                                                       {EaseShape::Cubic, "cubic"},
+                                                       {EaseShape::Quintic, "quintic"}};
 
 EaseShape parse_ease_shape(const std::string& name);
 const char* ease_shape_name(EaseShape shape);
