@@ -44,8 +44,9 @@ END_CONDITIONS = _native.option_names["end_condition"]
 MONOTONE_METHODS = _native.option_names["monotone_method"]
 
 
-def _as_points(points, name="points"):
-    """float64 points for the native call (which checks the shape, naming ``name``) and whether they are 1-D."""
+def _as_points(points):
+    """float64 points for the native call (which checks the shape and names the array) and whether
+    they are 1-D."""
     array = np.ascontiguousarray(points, dtype=np.float64)
     return array, array.ndim == 1
 
@@ -277,7 +278,7 @@ class Bezier(Curve):
     __slots__ = ()
 
     def __init__(self, control_points, times=None, *, closed=False, extrapolation=None):
-        array, scalar = _as_points(control_points, "control_points")
+        array, scalar = _as_points(control_points)
         cubic = _native.bezier_path(array, _as_times(times), closed=bool(closed))
         super().__init__(cubic, scalar, extrapolation)
 
@@ -294,7 +295,7 @@ class BSpline(Curve):
     __slots__ = ()
 
     def __init__(self, control_points, *, closed=False, extrapolation=None):
-        array, scalar = _as_points(control_points, "control_points")
+        array, scalar = _as_points(control_points)
         cubic = _native.uniform_bspline(array, closed=bool(closed))
         super().__init__(cubic, scalar, extrapolation)
 
@@ -312,7 +313,7 @@ class MonotoneCubic(Curve):
     __slots__ = ()
 
     def __init__(self, values, times, *, method="steffen", extrapolation=None):
-        array, scalar = _as_points(values, "values")
+        array, scalar = _as_points(values)
         if times is None:
             raise ValueError("MonotoneCubic needs explicit times (monotonicity is a statement in t), got None")
         cubic = _native.monotone_cubic(array, _as_times(times), method=str(method))
@@ -328,6 +329,6 @@ def bezier_point(control_points, u, derivative=0):
     scalar u, when the control points are 1-D). De Casteljau on the hodograph (derivative d:
     n (n-1) ... (n-d+1) times the Bezier curve of the d-th differences); bulk, GIL released.
     """
-    array, scalar = _as_points(control_points, "control_points")
+    array, scalar = _as_points(control_points)
     out = _native.bezier_point(array, u, derivative=int(derivative))
     return _drop_scalar_axis(out, scalar)

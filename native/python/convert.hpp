@@ -90,8 +90,10 @@ struct Parameters {
 };
 
 inline Parameters parameters_from(const py::object& t) {
+  // None would convert to NaN and reach the kernels as a silent "no value".
+  if (t.is_none()) fail("parameters must be a float or an array of floats, got None");
   Parameters p{DoubleArray::ensure(t), false, {}};
-  if (!p.values) fail("parameters must be a float or an array of floats");
+  if (!p.values) fail("parameters must be a float or an array of floats, got ", std::string(py::repr(t)));
   p.scalar = p.values.ndim() == 0;
   for (py::ssize_t i = 0; i < p.values.ndim(); ++i) p.shape.push_back(p.values.shape(i));
   return p;

@@ -298,6 +298,11 @@ def test_option_names_are_the_native_tables():
         (lambda: MonotoneCubic(np.zeros((4, 3)), [0, 1, 2, 3]), "1-D values .* got points of dimension 3"),
         (lambda: bezier_point(np.zeros((0, 2)), 0.5), "at least 1 control point, got 0"),
         (lambda: CatmullRom([0.0, 1.0, 3.0]).evaluate(0.5, derivative=3), "derivative must be 0, 1 or 2, got 3"),
+        (
+            lambda: CatmullRom([0.0, 1.0, 3.0]).evaluate(None),
+            "parameters must be a float or an array of floats, got None",
+        ),
+        (lambda: CatmullRom([0.0, 1.0, 3.0]).evaluate("soon"), "parameters must be .* got 'soon'"),
         # options the wrapper passes as "not given" unless given
         (lambda: CatmullRom([[0, 0], [1, 0], [2, 1]], [0, 1, 3], alpha=0.5), r"got alpha = 0.5 together with times"),
         (
@@ -323,6 +328,8 @@ def test_option_names_are_the_native_tables():
         "monotone_cubic",
         "bezier_point",
         "evaluate",
+        "evaluate_none",
+        "evaluate_text",
         "alpha_with_times",
         "tangent_without_clamped",
         "monotone_without_times",
