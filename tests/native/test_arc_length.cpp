@@ -3,10 +3,14 @@
 // adaptive Gauss-Legendre code).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "pathpace/arc_length.hpp"
 #include "pathpace/catmull_rom.hpp"
@@ -41,6 +45,16 @@ double reference_distance(const PiecewiseCubic& c, double t) {
   }
   return s;
 }
+
+// InverseConvergesQuadratically: how far n^2 * error may drift per doubling of n (the error
+// would drop by between 4 / spread and 4 * spread).
+constexpr double kQuadraticSpread = 1.25;
+
+// BulkInAnyOrderEqualsTheSortedBulk: the arc-length inverse stops within
+// kParameterDistanceTolerance * length of the target from either Newton start, which moves the
+// parameter by ~1e-15 of the span and a point evaluated there by ~1e-14 of the largest value
+// (measured: <= 8.5e-15); 1e-13 of each quantity's largest value bounds that.
+constexpr double kOrderTolerance = 1e-13;
 
 std::vector<double> uneven_times(std::mt19937& rng, std::size_t n) { return testing::uneven_times(rng, n, -2.0); }
 
@@ -414,6 +428,33 @@ TEST(ArcLengthTable, ErrorFallsQuadraticallyWithSamples) {
   }
 }
 
+TEST(ArcLengthTable, InverseConvergesQuadratically) {
+  // The exact arc length at the table's inverse, ArcLength::distance(table.parameter(s)) - s,
+  // is the table's error in distance: the chord deficit accumulated up to there plus linear
+  // interpolation between entries, both O(h^2) for a C1 curve (h = span / n). So
+  // n^2 * error is bounded and doubling n divides the error by ~4.
+  for (const PiecewiseCubic& curve : random_curves(19)) {
+    const ArcLength exact(curve, 1e-13);
+    std::vector<double> scaled;  // n^2 * worst error, per n
+    for (std::size_t samples : {100u, 200u, 400u, 800u, 1600u}) {
+      const ArcLengthTable table(curve, samples);
+      double worst = 0.0;
+      for (int i = 0; i <= 1000; ++i) {
+        const double s = table.length() * i / 1000.0;
+        worst = std::max(worst, std::abs(exact.distance(table.parameter(s)) - s));
+      }
+      scaled.push_back(worst * static_cast<double>(samples * samples));
+    }
+    for (std::size_t i = 0; i + 1 < scaled.size(); ++i) {
+      // Error ratio 4 -> scaled ratio 1; the O(h^3) remainder and the error's position moving
+      // between grids keep it within [1/kQuadraticSpread, kQuadraticSpread] of 1.
+      const double ratio = scaled[i + 1] / scaled[i];
+      EXPECT_GT(ratio, 1.0 / kQuadraticSpread) << i;
+      EXPECT_LT(ratio, kQuadraticSpread) << i;
+    }
+  }
+}
+
 TEST(ArcLengthTable, EntriesAreCumulativeChords) {
   const PiecewiseCubic curve = parabola();
   const ArcLengthTable table(curve, 20);  // the notes' 21-entry table, steps of 0.05
@@ -444,22 +485,43 @@ TEST(MotionPath, ConstantTimingGivesEqualDistanceSteps) {
   }
 }
 
+// Timings a MotionPath is tested under: a closed-form ease, constant speed (all acceleration
+// is centripetal), and keyed relative speeds (phi'' from the Steffen speed curve), all over [10, 50].
+std::vector<std::pair<std::string, Timing>> motion_timings() {
+  EaseOptions quintic;
+  quintic.shape = EaseShape::Quintic;
+  return {{"ease_quintic", Timing::ease(10.0, 50.0, quintic)},
+          {"constant", Timing::constant(10.0, 50.0)},
+          {"speed", Timing::from_speed({10.0, 18.0, 25.0, 37.0, 50.0}, {0.5, 2.0, 1.0, 3.0, 0.8})}};
+}
+
 TEST(MotionPath, VelocityAndAccelerationAreDerivativesOfPosition) {
+  // Natural cubics (C2 in t) so that the acceleration is continuous and differentiable by
+  // central differences; open 3-D and closed 2-D.
   std::mt19937 rng(9);
-  const PiecewiseCubic curve = natural_cubic(random_points(rng, 6, 3), 3, std::nullopt);
-  EaseOptions options;
-  options.shape = EaseShape::Quintic;
-  const MotionPath path(curve, Timing::ease(10.0, 50.0, options));
-  constexpr double h = 1e-3;  // central differences: error ~ h^2 |P'''| ~ 1e-7 here
-  for (double f = 11.3; f < 50.0; f += 2.9) {
-    const MotionSample here = path.sample(f), before = path.sample(f - h), after = path.sample(f + h);
-    const Point velocity_fd = (after.position - before.position) / (2.0 * h);
-    const Point acceleration_fd = (after.velocity - before.velocity) / (2.0 * h);
-    EXPECT_LT(glm::length(here.velocity - velocity_fd), 1e-6 * (1.0 + glm::length(here.velocity))) << f;
-    EXPECT_LT(glm::length(here.acceleration - acceleration_fd), 1e-5 * (1.0 + glm::length(here.acceleration))) << f;
-    EXPECT_NEAR(glm::length(here.velocity), here.speed, 1e-12 * (1.0 + here.speed));
-    EXPECT_NEAR(here.distance, path.length() * path.timing().fraction(f), 1e-15 * path.length());
-    EXPECT_NEAR(path.arc_length().distance(here.parameter), here.distance, 1e-13 * path.length());
+  NaturalCubicOptions closed;
+  closed.closed = true;
+  const std::vector<PiecewiseCubic> curves = {natural_cubic(random_points(rng, 6, 3), 3, std::nullopt),
+                                              natural_cubic(random_points(rng, 5, 2), 2, std::nullopt, closed)};
+  // Central differences: truncation h^2 |d^3 P / df^3| / 6, up to ~2e-7 at h = 1e-3 in the closed
+  // curve's tight turn, so h = 1e-4 (~2e-9 there); roundoff ~1e-16 |P| / h stays ~1e-11.
+  constexpr double h = 1e-4;
+  for (const PiecewiseCubic& curve : curves) {
+    for (const auto& [name, timing] : motion_timings()) {
+      const MotionPath path(curve, timing);
+      for (double f = 11.3; f < 50.0; f += 2.9) {
+        const MotionSample here = path.sample(f), before = path.sample(f - h), after = path.sample(f + h);
+        const Point velocity_fd = (after.position - before.position) / (2.0 * h);
+        const Point acceleration_fd = (after.velocity - before.velocity) / (2.0 * h);
+        EXPECT_LT(glm::length(here.velocity - velocity_fd), 1e-6 * (1.0 + glm::length(here.velocity)))
+            << name << " at " << f;
+        EXPECT_LT(glm::length(here.acceleration - acceleration_fd), 1e-5 * (1.0 + glm::length(here.acceleration)))
+            << name << " at " << f;
+        EXPECT_NEAR(glm::length(here.velocity), here.speed, 1e-12 * (1.0 + here.speed)) << name;
+        EXPECT_NEAR(here.distance, path.length() * path.timing().fraction(f), 1e-15 * path.length()) << name;
+        EXPECT_NEAR(path.arc_length().distance(here.parameter), here.distance, 1e-13 * path.length()) << name;
+      }
+    }
   }
 }
 
@@ -480,6 +542,45 @@ TEST(MotionPath, BulkAgreesWithSingleSamplesAndClampsOutside) {
   EXPECT_EQ(path.sample(-5.0).position, curve.evaluate(curve.t_begin()));
   EXPECT_EQ(path.sample(30.0).position, curve.evaluate(curve.t_end()));
   EXPECT_EQ(path.sample(30.0).speed, 0.0);
+}
+
+TEST(MotionPath, BulkInAnyOrderEqualsTheSortedBulk) {
+  // Unsorted, repeated and out-of-range frames give, frame by frame, what the same frames
+  // sorted give, for every quantity. Only the arc-length inverse depends on the order (its Newton
+  // iteration starts from the previous answer), within kOrderTolerance.
+  std::mt19937 rng(8);
+  const PiecewiseCubic curve = catmull_rom(random_points(rng, 7, 3), 3, uneven_times(rng, 7), CatmullRomOptions{});
+  std::uniform_real_distribution<double> frame(5.0, 55.0);  // past both ends of [10, 50]
+  std::vector<double> frames;
+  for (int i = 0; i < 120; ++i) frames.push_back(frame(rng));
+  for (int i = 0; i < 20; ++i) frames.push_back(frames[3 * i]);  // repeats
+  frames.push_back(10.0);
+  frames.push_back(50.0);
+  std::shuffle(frames.begin(), frames.end(), rng);
+  std::vector<std::size_t> order(frames.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return frames[a] < frames[b]; });
+  std::vector<double> sorted(frames.size());
+  for (std::size_t i = 0; i < order.size(); ++i) sorted[i] = frames[order[i]];
+  for (const auto& [name, timing] : motion_timings()) {
+    const MotionPath path(curve, timing);
+    for (MotionQuantity quantity : {MotionQuantity::Parameter, MotionQuantity::Distance, MotionQuantity::Speed,
+                                    MotionQuantity::Position, MotionQuantity::Velocity, MotionQuantity::Acceleration}) {
+      const std::size_t width = static_cast<std::size_t>(path.width(quantity));
+      std::vector<double> shuffled_out(frames.size() * width), sorted_out(frames.size() * width);
+      path.sample_many(frames.data(), frames.size(), quantity, shuffled_out.data());
+      path.sample_many(sorted.data(), sorted.size(), quantity, sorted_out.data());
+      // Distance and speed come from the timing alone: equal exactly.
+      const bool from_timing = quantity == MotionQuantity::Distance || quantity == MotionQuantity::Speed;
+      double scale = 1e-300;
+      for (double v : sorted_out) scale = std::max(scale, std::abs(v));
+      const double tolerance = from_timing ? 0.0 : kOrderTolerance * scale;
+      for (std::size_t i = 0; i < order.size(); ++i)
+        for (std::size_t d = 0; d < width; ++d)
+          EXPECT_NEAR(shuffled_out[order[i] * width + d], sorted_out[i * width + d], tolerance)
+              << name << " quantity " << static_cast<int>(quantity) << " frame " << sorted[i];
+    }
+  }
 }
 
 }  // namespace

@@ -212,5 +212,83 @@ TEST(Extrapolation, ClampLinearCyclic) {
   EXPECT_LT(glm::length(curve.evaluate(-1.5) - curve.evaluate(0.5)), 1e-12);
 }
 
+// Curves for the extrapolation properties: the mode is a property of PiecewiseCubic, whatever
+// built it; uneven knots so that a period or tangent scale error shows.
+std::vector<PiecewiseCubic> extrapolation_curves() {
+  std::mt19937 rng(41);
+  const std::vector<double> times = testing::uneven_times(rng, 6, -1.25);
+  KochanekBartelsOptions closed_tcb;  // closed: cyclic by default, the other modes set explicitly
+  closed_tcb.tension = {0.2};
+  closed_tcb.closed = true;
+  return {catmull_rom(testing::random_points(rng, 6, 3), 3, times),
+          natural_cubic(testing::random_points(rng, 6, 2), 2, times),
+          kochanek_bartels(testing::random_points(rng, 5, 2), 2, std::nullopt, closed_tcb)};
+}
+
+// Extrapolated values against the end data they come from: a few roundings of O(10) numbers.
+constexpr double kExtrapolationTolerance = 1e-12;
+
+TEST(Extrapolation, LinearContinuesTheEndTangentOnBothSides) {
+  // Before t_0: P(t) = P(t_0) + P'(t_0) (t - t_0); after t_S: P(t_S) + P'(t_S) (t - t_S); P'' = 0.
+  // The end data from the monomial coefficients (P'(t) = dP/du / h): P(t_0) = c0 and
+  // P'(t_0) = c1 / h of the first segment, P(t_S) = c0 + c1 + c2 + c3 and
+  // P'(t_S) = (c1 + 2 c2 + 3 c3) / h of the last.
+  for (PiecewiseCubic curve : extrapolation_curves()) {
+    curve.set_extrapolation(Extrapolation::Linear);
+    const CubicSegment &first = curve.segment(0), &last = curve.segment(curve.segment_count() - 1);
+    const Point start = first.c0, start_tangent = first.c1 / curve.segment_length_in_t(0);
+    const Point end = last.c0 + last.c1 + last.c2 + last.c3;
+    const Point end_tangent =
+        (last.c1 + 2.0 * last.c2 + 3.0 * last.c3) / curve.segment_length_in_t(curve.segment_count() - 1);
+    for (double d : {1e-9, 0.4, 1.7, 12.0}) {
+      const double before = curve.t_begin() - d, after = curve.t_end() + d;
+      EXPECT_LT(glm::length(curve.evaluate(before) - (start - d * start_tangent)), kExtrapolationTolerance) << d;
+      EXPECT_LT(glm::length(curve.evaluate(before, 1) - start_tangent), kExtrapolationTolerance) << d;
+      EXPECT_EQ(curve.evaluate(before, 2), Point(0.0)) << d;
+      EXPECT_LT(glm::length(curve.evaluate(after) - (end + d * end_tangent)), kExtrapolationTolerance) << d;
+      EXPECT_LT(glm::length(curve.evaluate(after, 1) - end_tangent), kExtrapolationTolerance) << d;
+      EXPECT_EQ(curve.evaluate(after, 2), Point(0.0)) << d;
+    }
+  }
+}
+
+TEST(Extrapolation, ClampHoldsBothEndsAtRest) {
+  for (PiecewiseCubic curve : extrapolation_curves()) {
+    curve.set_extrapolation(Extrapolation::Clamp);
+    const CubicSegment& last = curve.segment(curve.segment_count() - 1);
+    for (double d : {1e-9, 3.0}) {
+      EXPECT_EQ(curve.evaluate(curve.t_begin() - d), curve.segment(0).c0);
+      EXPECT_LT(glm::length(curve.evaluate(curve.t_end() + d) - (last.c0 + last.c1 + last.c2 + last.c3)),
+                kExtrapolationTolerance);
+      for (int derivative : {1, 2}) {
+        EXPECT_EQ(curve.evaluate(curve.t_begin() - d, derivative), Point(0.0));
+        EXPECT_EQ(curve.evaluate(curve.t_end() + d, derivative), Point(0.0));
+      }
+    }
+  }
+}
+
+TEST(Extrapolation, CyclicRepeatsValueAndDerivativesWithThePeriod) {
+  // P(t + k T) = P(t) for T = t_S - t_0 and any integer k, and so for every derivative.
+  // Wrapping t + k T back rounds t by ~1e-15 |k T|: far inside kExtrapolationTolerance even for
+  // the second derivative (|P'''| ~ 10 here).
+  std::mt19937 rng(42);
+  for (PiecewiseCubic curve : extrapolation_curves()) {
+    curve.set_extrapolation(Extrapolation::Cyclic);
+    const double period = curve.t_end() - curve.t_begin();
+    std::uniform_real_distribution<double> inside(curve.t_begin(), curve.t_end());
+    for (int i = 0; i < 8; ++i) {
+      const double t = inside(rng);
+      for (int k : {-3, -1, 1, 2, 7}) {
+        for (int derivative = 0; derivative <= 2; ++derivative) {
+          const Point here = curve.evaluate(t, derivative), there = curve.evaluate(t + k * period, derivative);
+          EXPECT_LT(glm::length(there - here), kExtrapolationTolerance * (1.0 + glm::length(here)))
+              << "t = " << t << ", k = " << k << ", derivative " << derivative;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace pathpace

@@ -492,6 +492,63 @@ TEST(UniformBSpline, TooFewControlPointsAreRejected) {
             "a closed uniform cubic B-spline needs at least 3 points, got 2");
 }
 
+// 2-D convex hull by Andrew's monotone chain: the hull's vertices counter-clockwise, collinear
+// points dropped (cross <= 0 pops).
+double cross(const Point& o, const Point& a, const Point& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+std::vector<Point> convex_hull_2d(std::vector<Point> points) {
+  std::sort(points.begin(), points.end(),
+            [](const Point& a, const Point& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::vector<Point> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const Point& p : points) {  // lower chain
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper chain
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);  // the last point repeats the first
+  return hull;
+}
+
+// A point is inside a counter-clockwise convex polygon when it is left of (or on) every edge:
+// cross(v_i, v_{i+1}, x) >= -tolerance * |edge| (a distance of at most `tolerance` outside).
+bool inside_convex_polygon(const Point& x, const std::vector<Point>& hull, double tolerance) {
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Point &a = hull[i], &b = hull[(i + 1) % hull.size()];
+    if (cross(a, b, x) < -tolerance * glm::length(b - a)) return false;
+  }
+  return true;
+}
+
+// de Casteljau forms convex combinations only: the points it returns lie in the hull up to
+// the rounding of a few dozen such steps on coordinates of size 3.
+constexpr double kHullDistance = 1e-13;
+
+TEST(BezierPoint, StaysInTheConvexHullOfItsControlPolygon) {
+  std::mt19937 rng(15);
+  for (std::size_t degree : {3u, 4u, 6u}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const auto b = random_points(rng, degree + 1, 2);
+      const std::vector<Point> hull = convex_hull_2d(b);
+      // The hull test itself: the centroid is inside, a vertex pushed outwards is not.
+      Point centroid(0.0);
+      for (const Point& v : hull) centroid += v / static_cast<double>(hull.size());
+      ASSERT_TRUE(inside_convex_polygon(centroid, hull, 0.0));
+      ASSERT_FALSE(inside_convex_polygon(hull[0] + 0.01 * (hull[0] - centroid), hull, kHullDistance));
+      for (int i = 0; i <= 200; ++i) {
+        const Point p = bezier_point(b, i / 200.0);
+        EXPECT_TRUE(inside_convex_polygon(p, hull, kHullDistance))
+            << "degree " << degree << " trial " << trial << " u = " << i / 200.0;
+      }
+    }
+  }
+}
+
 // ---- monotone cubic -------------------------------------------------------------------------
 
 std::vector<Point> as_points(const std::vector<double>& values) {
@@ -562,6 +619,60 @@ TEST(MonotoneCubic, ExtremaSitAtKeysOnArbitraryData) {
         EXPECT_LE(y, high + kExact);
       }
     }
+  }
+}
+
+TEST(MonotoneCubic, DerivativeInsideEachSegmentHasItsChordsSign) {
+  // On arbitrary data (with plateaus) each segment is monotone in the direction of its chord:
+  // strictly inside, sign(P') = sign(s_k), and P' = 0 exactly on a plateau (both tangents 0).
+  std::mt19937 rng(33);
+  std::normal_distribution<double> value(0.0, 2.0);
+  for (int trial = 0; trial < 24; ++trial) {
+    const std::size_t n = 3 + trial;
+    const std::vector<double> times = random_times(rng, n);
+    std::vector<double> values(n);
+    for (auto& v : values) v = value(rng);
+    // A plateau ending at key 1, in the middle or at the last key (or none).
+    const std::size_t plateau_end[] = {1, n / 2, n - 1};
+    if (trial % 4 < 3) values[plateau_end[trial % 4]] = values[plateau_end[trial % 4] - 1];
+    for (MonotoneMethod method : {MonotoneMethod::Steffen, MonotoneMethod::Pchip}) {
+      const PiecewiseCubic curve = monotone_cubic(as_points(values), 1, times, method);
+      for (std::size_t k = 0; k + 1 < n; ++k) {
+        const double slope = values[k + 1] - values[k];
+        for (int i = 1; i < 64; ++i) {
+          const double derivative = curve.evaluate_segment(k, i / 64.0, 1).x;
+          if (slope == 0.0)
+            EXPECT_EQ(derivative, 0.0) << "trial " << trial << " segment " << k << " u = " << i / 64.0;
+          else
+            EXPECT_GT(derivative * slope, 0.0) << "trial " << trial << " segment " << k << " u = " << i / 64.0;
+        }
+      }
+    }
+  }
+}
+
+TEST(MonotoneCubic, TangentsVanishExactlyAtTheLocalExtrema) {
+  // An interior key is a local extremum (or on a plateau's edge) when s_{k-1} s_k <= 0: both
+  // methods set its tangent to 0 there, and only there. At the ends both test the same
+  // three-point slope d = ((2 h_0 + h_1) s_0 - h_0 s_1) / (h_0 + h_1) against s_0, so steffen's
+  // zero end tangents are pchip's.
+  std::mt19937 rng(34);
+  std::normal_distribution<double> value(0.0, 2.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::size_t n = 3 + trial;
+    const std::vector<double> times = random_times(rng, n);
+    std::vector<double> values(n);
+    for (auto& v : values) v = value(rng);
+    if (trial % 3 == 0) values[n / 2] = values[n / 2 - 1];  // a plateau
+    const std::vector<double> steffen = monotone_tangents(values, times, MonotoneMethod::Steffen);
+    const std::vector<double> pchip = monotone_tangents(values, times, MonotoneMethod::Pchip);
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const bool extremum = (values[i] - values[i - 1]) * (values[i + 1] - values[i]) <= 0.0;
+      EXPECT_EQ(steffen[i] == 0.0, extremum) << "trial " << trial << " key " << i;
+      EXPECT_EQ(pchip[i] == 0.0, extremum) << "trial " << trial << " key " << i;
+    }
+    for (std::size_t i : {std::size_t{0}, n - 1})
+      EXPECT_EQ(steffen[i] == 0.0, pchip[i] == 0.0) << "trial " << trial << " end key " << i;
   }
 }
 

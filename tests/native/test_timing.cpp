@@ -2,6 +2,7 @@
 // fraction (finite differences) and matches the closed form, and bad input names itself.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -133,6 +134,78 @@ TEST(Timing, NotesExampleParabolicIsATriangleOfSpeed) {
   EXPECT_NEAR(t.rate(34.0), 2.0 / 45.0, 1e-16);
   EXPECT_NEAR(t.acceleration(25.0), 2.0 / 540.0, 1e-18);
   EXPECT_NEAR(t.acceleration(50.0), -2.0 / 1485.0, 1e-18);
+}
+
+// A closed form of a few flops against the timing's own: both round within a few ulps of the
+// quantity's peak (1 for the fraction, the peak rate or acceleration for those).
+constexpr double kClosedForm = 1e-15;
+
+TEST(Timing, ConstantIsTheLinearRampAndClampsOutside) {
+  // phi = (f - start) / (end - start), phi' = 1 / (end - start), phi'' = 0 on [start, end];
+  // 0 before start and 1 after end, with zero derivatives.
+  const double start = -3.5, end = 17.25, span = end - start;
+  const Timing t = Timing::constant(start, end);
+  EXPECT_EQ(t.kind(), Timing::Kind::Constant);
+  for (int i = 0; i <= 83; ++i) {
+    const double f = start + span * i / 83.0;
+    EXPECT_NEAR(t.fraction(f), (f - start) / span, kClosedForm) << f;
+    EXPECT_NEAR(t.rate(f), 1.0 / span, kClosedForm / span) << f;
+    EXPECT_EQ(t.acceleration(f), 0.0) << f;
+  }
+  for (double f : {start - 100.0, start - 1e-9, std::nextafter(start, -1e300)}) {
+    EXPECT_EQ(t.fraction(f), 0.0) << f;
+    EXPECT_EQ(t.rate(f), 0.0) << f;
+    EXPECT_EQ(t.acceleration(f), 0.0) << f;
+  }
+  for (double f : {end + 100.0, end + 1e-9, std::nextafter(end, 1e300)}) {
+    EXPECT_EQ(t.fraction(f), 1.0) << f;
+    EXPECT_EQ(t.rate(f), 0.0) << f;
+    EXPECT_EQ(t.acceleration(f), 0.0) << f;
+  }
+}
+
+TEST(Timing, SineEaseIsParentsClosedForm) {
+  // Parent 3.2, sine ease-in/ease-out with ramps r = sin(pi sigma / 2), in normalized time
+  // tau = (f - start) / span, ramps over [0, k1] and [k2, 1] and cruise speed v0. A ramp of
+  // length k covers v0 k int_0^1 sin(pi sigma / 2) d sigma = (2/pi) v0 k, so covering the path
+  // in total gives v0 = 1 / ((k2 - k1) + (2/pi) (k1 + 1 - k2)), and
+  //   tau <= k1:  phi = (2/pi) v0 k1 (1 - cos(pi tau / (2 k1)))              (phi(k1) = (2/pi) v0 k1)
+  //   tau <= k2:  phi = (2/pi) v0 k1 + v0 (tau - k1)
+  //   tau >= k2:  phi = 1 - (2/pi) v0 (1 - k2) (1 - cos(pi (1 - tau) / (2 (1 - k2))))
+  // with rate d phi / df = v0 sin(...) / span and acceleration +-v0 (pi/2) cos(...) / (k span^2).
+  // Ramps of unequal length (10 and 15 frames), start away from 0.
+  const double start = 12.0, accel_end = 22.0, decel_start = 37.0, end = 52.0, span = end - start;
+  const Timing t = Timing::ease(start, end, EaseOptions{accel_end, decel_start, EaseShape::Sine});
+  const double k1 = (accel_end - start) / span, k2 = (decel_start - start) / span;
+  const double v0 = 1.0 / ((k2 - k1) + 2.0 / kPi * (k1 + 1.0 - k2));
+  const double peak_acceleration = v0 * kPi / 2.0 / (std::min(k1, 1.0 - k2) * span * span);
+  EXPECT_NEAR(t.fraction(accel_end), 2.0 / kPi * v0 * k1, kClosedForm);
+  EXPECT_NEAR(t.fraction(decel_start), 2.0 / kPi * v0 * k1 + v0 * (k2 - k1), kClosedForm);
+  EXPECT_NEAR(t.rate(30.0), v0 / span, kClosedForm / span);  // the cruise
+  for (int i = 0; i <= 160; ++i) {
+    const double f = start + span * (i + 0.3 * (i % 3)) / 160.5, tau = (f - start) / span;
+    double phi, rate, acceleration;
+    if (tau <= k1) {
+      const double angle = kPi * tau / (2.0 * k1);
+      phi = 2.0 / kPi * v0 * k1 * (1.0 - std::cos(angle));
+      rate = v0 * std::sin(angle) / span;
+      acceleration = v0 * kPi / 2.0 * std::cos(angle) / (k1 * span * span);
+    } else if (tau <= k2) {
+      phi = 2.0 / kPi * v0 * k1 + v0 * (tau - k1);
+      rate = v0 / span;
+      acceleration = 0.0;
+    } else {
+      const double angle = kPi * (1.0 - tau) / (2.0 * (1.0 - k2));
+      phi = 1.0 - 2.0 / kPi * v0 * (1.0 - k2) * (1.0 - std::cos(angle));
+      rate = v0 * std::sin(angle) / span;
+      acceleration = -v0 * kPi / 2.0 * std::cos(angle) / ((1.0 - k2) * span * span);
+    }
+    EXPECT_NEAR(t.fraction(f), phi, kClosedForm) << f;
+    EXPECT_NEAR(t.rate(f), rate, kClosedForm / span) << f;
+    // At accel_end / decel_start the acceleration jumps; the timing gives the next piece's value.
+    if (f != accel_end && f != decel_start)
+      EXPECT_NEAR(t.acceleration(f), acceleration, kClosedForm * peak_acceleration) << f;
+  }
 }
 
 TEST(Timing, NotesExampleEveryShapeRestsAtTheEndsAndPeaksAt34) {
