@@ -21,12 +21,19 @@ set_tests_properties(python PROPERTIES ENVIRONMENT "PATHPACE_PACKAGE_PARENT=${CM
 # a loud skip (exit 77), see tests/blender/run_blender.
 set(PATHPACE_BLENDER_BINARY "blender" CACHE STRING "Blender binary for the 3.4 suite")
 set(PATHPACE_BPY_VENVS "4.5;5.0" CACHE STRING "bpy versions with a venv at .venv-bpy-<version>")
-add_test(NAME blender-3.4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender 3.4 ${PATHPACE_PACKAGE_DIR} ${PATHPACE_BLENDER_BINARY})
-set(_blender_tests blender-3.4)
-foreach(_version ${PATHPACE_BPY_VENVS})
-  add_test(NAME blender-${_version}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender ${_version} ${PATHPACE_PACKAGE_DIR}
-                   ${CMAKE_SOURCE_DIR}/.venv-bpy-${_version}/bin/python)
-  list(APPEND _blender_tests blender-${_version})
+# The hostile-input suite (tests/hostile: NaN / inf / huge values, linked and locked data,
+# mirrored and zero-scale parents, wrong types, limits) runs the same way, as hostile-<version>.
+set(_blender_tests)
+foreach(_suite blender hostile)
+  add_test(NAME ${_suite}-3.4
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender --suite ${CMAKE_CURRENT_SOURCE_DIR}/${_suite} 3.4
+                   ${PATHPACE_PACKAGE_DIR} ${PATHPACE_BLENDER_BINARY})
+  list(APPEND _blender_tests ${_suite}-3.4)
+  foreach(_version ${PATHPACE_BPY_VENVS})
+    add_test(NAME ${_suite}-${_version}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender --suite ${CMAKE_CURRENT_SOURCE_DIR}/${_suite}
+                     ${_version} ${PATHPACE_PACKAGE_DIR} ${CMAKE_SOURCE_DIR}/.venv-bpy-${_version}/bin/python)
+    list(APPEND _blender_tests ${_suite}-${_version})
+  endforeach()
 endforeach()
 set_tests_properties(${_blender_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -1,4 +1,4 @@
-"""Runs the headless Blender suite (tests/blender/test_*.py) inside one Blender.
+"""Runs a headless Blender suite (tests/blender/test_*.py, or ``--suite DIR``) inside one Blender.
 
 Works both ways Blender runs here:
   blender -b --factory-startup --python-exit-code 1 --python tests/blender/run_suite.py -- --package DIR
@@ -24,6 +24,7 @@ def arguments():
     argv = sys.argv[sys.argv.index("--") + 1 :] if "--" in sys.argv else sys.argv[1:]
     parser = argparse.ArgumentParser()
     parser.add_argument("--package", required=True, help="the assembled pathpace/ package folder")
+    parser.add_argument("--suite", default=str(HERE), help="the suite folder to run (default: tests/blender)")
     return parser.parse_known_args(argv)
 
 
@@ -31,9 +32,10 @@ def main():
     options, pytest_args = arguments()
     import pytest
 
+    suite = Path(options.suite).resolve()
     binary = bpy.app.binary_path.endswith("blender") and "site-packages" not in bpy.app.binary_path
     print(
-        f"=== PathPace Blender suite on Blender {bpy.app.version_string} "
+        f"=== PathPace {suite.name} suite on Blender {bpy.app.version_string} "
         f"(Python {sys.version.split()[0]}, {'binary' if binary else 'bpy module'}) ===",
         flush=True,
     )
@@ -53,9 +55,9 @@ def main():
                     self.skipped += 1
 
     counts = Counts()
-    code = pytest.main(["-q", "-p", "no:cacheprovider", str(HERE), *pytest_args], plugins=[counts])
+    code = pytest.main(["-q", "-p", "no:cacheprovider", str(suite), *pytest_args], plugins=[counts])
     print(
-        f"=== Blender {bpy.app.version_string}: {counts.passed} passed, {counts.failed} failed, "
+        f"=== Blender {bpy.app.version_string} ({suite.name}): {counts.passed} passed, {counts.failed} failed, "
         f"{counts.skipped} skipped (pytest exit code {int(code)}) ===",
         flush=True,
     )
