@@ -11,6 +11,7 @@ custom properties, the scene frame, the curve data, and the number of objects an
 import faulthandler
 import math
 import re
+import resource
 import sys
 
 import bpy
@@ -40,10 +41,28 @@ INTERNAL_TERMS = (
 )
 
 
+# Nor may a runaway allocation get Blender killed by the kernel (row 6 asked for 5.7 GiB): each
+# test may grow the process's data by this much; beyond it an allocation raises MemoryError.
+MEMORY_HEADROOM = 3 << 30
+
+
+def _data_size():
+    """The process's data segment (VmData: what RLIMIT_DATA bounds), in bytes."""
+    with open("/proc/self/status") as status:
+        for line in status:
+            if line.startswith("VmData:"):
+                return int(line.split()[1]) * 1024
+    return 0
+
+
 @pytest.fixture(autouse=True)
-def hang_guard():
+def guards():
     faulthandler.dump_traceback_later(HANG_SECONDS, exit=True, file=sys.stderr)
+    soft, hard = resource.getrlimit(resource.RLIMIT_DATA)
+    cap = _data_size() + MEMORY_HEADROOM
+    resource.setrlimit(resource.RLIMIT_DATA, (cap if hard == resource.RLIM_INFINITY else min(cap, hard), hard))
     yield
+    resource.setrlimit(resource.RLIMIT_DATA, (soft, hard))
     faulthandler.cancel_dump_traceback_later()
 
 
@@ -274,7 +293,10 @@ def _object_snapshot(obj):
 
 
 def snapshot():
-    """Everything an operation may change, for a bit-exact before / after comparison."""
+    """Everything an operation may change, for a bit-exact before / after comparison. The view
+    layer is updated first, so animated properties hold their evaluated values (any depsgraph
+    update sets them, a refused bake included)."""
+    bpy.context.view_layer.update()
     scene = bpy.context.scene
     return {
         "counts": (len(bpy.data.objects), len(bpy.data.actions), len(bpy.data.curves)),
