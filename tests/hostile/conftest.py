@@ -192,6 +192,15 @@ def all_fcurves(action):
     return result
 
 
+def set_key(fcurve, key, column, value):
+    """Key ``key``'s frame (column 0) or value (1) set to ``value`` through foreach_set, as a
+    script can: assigning ``key.co[1] = inf`` clamps to +-FLT_MAX, foreach_set stores inf."""
+    co = key_array(fcurve).copy()
+    co[key, column] = value
+    fcurve.keyframe_points.foreach_set("co", co.ravel())
+    assert np.array_equal(key_array(fcurve)[key, column], np.float32(value), equal_nan=True)
+
+
 def baked_fcurves(obj, data_path):
     found = {fc.array_index: fc for fc in compat.action_fcurves(obj) if fc.data_path == data_path}
     return [found[i] for i in sorted(found)]
@@ -210,7 +219,9 @@ def assert_all_finite(obj):
         for attribute in ("co", "handle_left", "handle_right"):
             values = key_array(fcurve, attribute)
             bad = np.flatnonzero(~np.isfinite(values).all(axis=1))
-            assert not len(bad), f"{fcurve.data_path}[{fcurve.array_index}] {attribute} of key {bad[0]}: {values[bad[0]]}"
+            assert not len(bad), (
+                f"{fcurve.data_path}[{fcurve.array_index}] {attribute} of key {bad[0]}: {values[bad[0]]}"
+            )
 
 
 # ---- snapshots ---------------------------------------------------------------------------------
@@ -231,7 +242,13 @@ def _fcurve_snapshot(fcurve):
     points = fcurve.keyframe_points
     n = len(points)
     state = {
-        "flags": (fcurve.lock, fcurve.mute, fcurve.hide, fcurve.extrapolation, fcurve.group.name if fcurve.group else None),
+        "flags": (
+            fcurve.lock,
+            fcurve.mute,
+            fcurve.hide,
+            fcurve.extrapolation,
+            fcurve.group.name if fcurve.group else None,
+        ),
         "count": n,
     }
     for attribute in ("co", "handle_left", "handle_right"):
@@ -253,7 +270,9 @@ def _fcurve_snapshot(fcurve):
 def _action_snapshot(action):
     return {
         "library": action.library.filepath if action.library else None,
-        "fcurves": {(fc.data_path, fc.array_index, n): _fcurve_snapshot(fc) for n, fc in enumerate(all_fcurves(action))},
+        "fcurves": {
+            (fc.data_path, fc.array_index, n): _fcurve_snapshot(fc) for n, fc in enumerate(all_fcurves(action))
+        },
         "slots": [slot.identifier for slot in action.slots] if compat.SLOTTED_ACTIONS else None,
     }
 
@@ -278,14 +297,18 @@ def _object_snapshot(obj):
         "rotation_mode": obj.rotation_mode,
         "parent": obj.parent.name if obj.parent else None,
         "action": anim.action.name if anim and anim.action else None,
-        "slot": (anim.action_slot.identifier if anim.action_slot else None) if anim and compat.SLOTTED_ACTIONS else None,
+        "slot": (anim.action_slot.identifier if anim.action_slot else None)
+        if anim and compat.SLOTTED_ACTIONS
+        else None,
         "properties": {key: repr(obj[key]) for key in obj.keys() if not key.startswith("_")},
     }
     if obj.type == "CURVE":
         splines = []
         for spline in obj.data.splines:
             if spline.type == "BEZIER":
-                splines.append(tuple(_float_bytes(spline.bezier_points, a, 3) for a in ("co", "handle_left", "handle_right")))
+                splines.append(
+                    tuple(_float_bytes(spline.bezier_points, a, 3) for a in ("co", "handle_left", "handle_right"))
+                )
             else:
                 splines.append(_float_bytes(spline.points, "co", 4))
         state["splines"] = splines
@@ -309,7 +332,9 @@ def snapshot():
 def assert_unchanged(before, after, path="state"):
     """Two snapshots are identical; the first difference is named."""
     if isinstance(before, dict) and isinstance(after, dict):
-        assert sorted(before, key=repr) == sorted(after, key=repr), f"{path}: keys {sorted(before, key=repr)} became {sorted(after, key=repr)}"
+        assert sorted(before, key=repr) == sorted(after, key=repr), (
+            f"{path}: keys {sorted(before, key=repr)} became {sorted(after, key=repr)}"
+        )
         for key in before:
             assert_unchanged(before[key], after[key], f"{path}[{key!r}]")
         return

@@ -94,14 +94,18 @@ def test_degenerate_curve_is_refused_naming_it(scene, points, kind):
     else:
         poly_curve("Track", coordinates)
     mover = empty("Mover")
-    assert_refused(lambda: api.bake_path(mover, source="CURVE", curve="Track", frame_start=1, frame_end=40), names=["Track"])
+    assert_refused(
+        lambda: api.bake_path(mover, source="CURVE", curve="Track", frame_start=1, frame_end=40), names=["Track"]
+    )
 
 
 def test_curve_without_splines_is_refused_naming_it(scene):
     data = bpy.data.curves.new("Track", "CURVE")
     bpy.context.scene.collection.objects.link(bpy.data.objects.new("Track", data))
     mover = empty("Mover")
-    assert_refused(lambda: api.bake_path(mover, source="CURVE", curve="Track", frame_start=1, frame_end=40), names=["Track"])
+    assert_refused(
+        lambda: api.bake_path(mover, source="CURVE", curve="Track", frame_start=1, frame_end=40), names=["Track"]
+    )
 
 
 # ---- keys out of order (foreach_set without update()) ------------------------------------------

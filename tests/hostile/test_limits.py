@@ -65,7 +65,9 @@ def test_subframe_fcurve_bake_keeps_every_sample_or_refuses(scene, step):
         return
     frames = key_array(fcurve)[:, 0]
     expected = int(round(5.0 / step)) + 1
-    assert len(frames) == expected, f"{expected} samples expected from 1 to 6 at step {step}, {len(frames)} in the F-curve"
+    assert len(frames) == expected, (
+        f"{expected} samples expected from 1 to 6 at step {step}, {len(frames)} in the F-curve"
+    )
     assert summary.keys_changed >= expected - 2
     assert np.all(np.diff(frames) > 0)
 
@@ -78,7 +80,9 @@ def _numbers(message):
 
 def test_frame_range_beyond_the_baked_frame_limit_is_refused_quickly(scene):
     obj = keyed_path("Rocket")
-    message = assert_refused(lambda: quick(lambda p: api.bake_path(obj, frame_end=3_000_000, progress=p)), names=["frame"])
+    message = assert_refused(
+        lambda: quick(lambda p: api.bake_path(obj, frame_end=3_000_000, progress=p)), names=["frame"]
+    )
     assert any(n >= 1e5 for n in _numbers(message)), f"the limit is not stated: {message!r}"
 
 
@@ -101,7 +105,9 @@ def test_bank_smoothing_over_many_frames_is_refused_or_linear(scene):
     Over 2 x 10^4 frames a linear smoothing takes milliseconds, the quadratic one about 4 s."""
     obj = keyed_path("Rocket", frames=[1.0, 6000.0, 12000.0, 20000.0])
     try:
-        quick(lambda p: api.bake_path(obj, orientation="TANGENT", bank=1.0, bank_smoothing=1e9, progress=p), seconds=2.0)
+        quick(
+            lambda p: api.bake_path(obj, orientation="TANGENT", bank=1.0, bank_smoothing=1e9, progress=p), seconds=2.0
+        )
     except ValueError as error:
         assert "bank_smoothing" in str(error), str(error)
 

@@ -18,6 +18,7 @@ from conftest import (
     keyed_path,
     refused_or,
     select_only,
+    set_key,
 )
 from conftest import empty as new_empty
 
@@ -68,7 +69,23 @@ def operator_case(operator, expected, **properties):
 
 
 @pytest.mark.parametrize("value", HOSTILE, ids=[repr(v) for v in HOSTILE])
-@pytest.mark.parametrize("name", ["alpha", "tension", "continuity", "bias", "frame_start", "frame_end", "accel_end", "decel_start", "bank", "max_bank", "bank_smoothing", "step"])
+@pytest.mark.parametrize(
+    "name",
+    [
+        "alpha",
+        "tension",
+        "continuity",
+        "bias",
+        "frame_start",
+        "frame_end",
+        "accel_end",
+        "decel_start",
+        "bank",
+        "max_bank",
+        "bank_smoothing",
+        "step",
+    ],
+)
 def test_bake_operator_property_beyond_its_limit(scene, name, value):
     obj = keyed_path("Rocket")
     select_only(obj)
@@ -96,10 +113,10 @@ def test_interpolate_operator_property_beyond_its_limit(scene, name, value):
 
 def test_bake_operator_reports_the_channel_of_an_inf_key(scene):
     obj = keyed_path("Rocket")
-    baked_fcurves(obj, "location")[1].keyframe_points[2].co[1] = math.inf
+    set_key(baked_fcurves(obj, "location")[1], 2, 1, math.inf)
     select_only(obj)
     assert_refused(
-        lambda: bpy.ops.pathpace.bake_path(),
+        lambda: bpy.ops.pathpace.bake_path(objects="Rocket"),
         errors=(RuntimeError,),
         names=["Rocket"],
         channel=("location", 1),
@@ -111,7 +128,7 @@ def test_interpolate_operator_reports_an_inf_key_frame_instead_of_a_traceback(sc
     """Row 4: OverflowError / IndexError tracebacks from the operator."""
     obj = new_empty("Dial")
     fcurve = key_channel(obj, "location", 0, [1.0, 10.0, 20.0, 30.0], [0.0, 1.0, 0.0, 2.0], update=False)
-    fcurve.keyframe_points[2].co[0] = math.inf
+    set_key(fcurve, 2, 0, math.inf)
     select_only(obj)
     assert_refused(
         lambda: bpy.ops.pathpace.interpolate_fcurves(scope="ALL", output="BAKE"),
@@ -127,6 +144,8 @@ def test_bake_operator_with_a_curve_on_a_mirrored_parent_finishes(scene):
     parent.scale = (-1.0, 1.0, 1.0)
     child = new_empty("Rider", parent=parent)
     select_only(child)
-    assert bpy.ops.pathpace.bake_path(source="CURVE", curve="Track", orientation="TANGENT", frame_start=1, frame_end=30) == {"FINISHED"}
+    assert bpy.ops.pathpace.bake_path(
+        source="CURVE", curve="Track", orientation="TANGENT", frame_start=1, frame_end=30
+    ) == {"FINISHED"}
     assert_all_finite(child)
     assert np.isfinite(np.array(child.matrix_world)).all()

@@ -108,7 +108,11 @@ def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale,
     forward = axes[:, :, 1]
     path_turn = angles_between(tangents(positions)[1:], tangents(positions)[:-1])
     along = np.einsum("ij,ij->i", forward[1:-1], tangents(positions)[1:-1])
-    assert along.min() > 0.98, f"forward axis off the path by {np.degrees(np.arccos(along.min())):.1f} degrees"
+    # A non-uniform parent scale shears the child's axes: then only continuity is promised.
+    uniform = len({abs(s) for s in scale}) == 1
+    assert not uniform or along.min() > 0.98, (
+        f"forward axis off the path by {np.degrees(np.arccos(along.min())):.1f} degrees"
+    )
     for column, name in ((0, "X"), (1, "Y"), (2, "Z")):
         steps = angles_between(axes[1:, :, column], axes[:-1, :, column])
         worst = int(np.argmax(steps - 2 * path_turn))
@@ -128,7 +132,9 @@ def test_zero_scale_parent_is_refused_naming_it(scene, scale, orientation):
     child = empty("Rider", parent=parent)
     bpy.context.view_layer.update()
     assert_refused(
-        lambda: api.bake_path(child, source="CURVE", curve="Track", orientation=orientation, frame_start=1, frame_end=40),
+        lambda: api.bake_path(
+            child, source="CURVE", curve="Track", orientation=orientation, frame_start=1, frame_end=40
+        ),
         names=["Rider"],
         words=["scale"],
     )
@@ -154,7 +160,7 @@ def test_animated_zero_scale_parent_is_refused_and_the_frame_restored(scene):
 def test_zero_scale_object_itself_is_refused_naming_it_or_follows_the_curve(scene):
     """Its own scale does not change its parent space: following the curve is the better
     answer; a refusal must name it and say why."""
-    curve = bezier_curve("Track", HELIX)
+    bezier_curve("Track", HELIX)
     parent = empty("Parent")
     parent.location = (1.0, 2.0, 3.0)
     child = empty("Rider", parent=parent)

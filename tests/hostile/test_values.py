@@ -19,6 +19,7 @@ from conftest import (
     keyed_path,
     poly_curve,
     refused_or,
+    set_key,
 )
 
 from pathpace import api
@@ -43,7 +44,7 @@ def ids(values):
 def test_nonfinite_location_key_value_is_refused_naming_object_channel_and_value(scene, value, index, key):
     obj = keyed_path("Rocket")
     fcurve = baked_fcurves(obj, "location")[index]
-    fcurve.keyframe_points[key].co[1] = value
+    set_key(fcurve, key, 1, value)
     assert_refused(
         lambda: api.bake_path(obj),
         names=["Rocket"],
@@ -58,7 +59,7 @@ def test_nonfinite_location_key_value_is_refused_naming_object_channel_and_value
 def test_nonfinite_location_key_frame_is_refused_naming_the_key_not_frame_end(scene, value, timing):
     obj = keyed_path("Rocket", update=False)
     fcurve = baked_fcurves(obj, "location")[1]
-    fcurve.keyframe_points[2].co[0] = value
+    set_key(fcurve, 2, 0, value)
     assert_refused(
         lambda: api.bake_path(obj, timing=timing),
         names=["Rocket"],
@@ -72,7 +73,7 @@ def test_nonfinite_location_key_frame_is_refused_naming_the_key_not_frame_end(sc
 @pytest.mark.parametrize("value", HUGE32, ids=ids(HUGE32))
 def test_huge_location_value_is_refused_or_baked_finite(scene, value):
     obj = keyed_path("Rocket")
-    baked_fcurves(obj, "location")[0].keyframe_points[2].co[1] = value
+    set_key(baked_fcurves(obj, "location")[0], 2, 1, value)
 
     def finite_and_on_the_keys(summary):
         assert_all_finite(obj)
@@ -102,7 +103,11 @@ def test_tiny_location_values_bake_like_zero(scene, tiny):
 
 # ---- rotation keys (orientation KEYS) ----------------------------------------------------------
 
-ROTATION_CHANNELS = [("XYZ", "rotation_euler", 3), ("QUATERNION", "rotation_quaternion", 4), ("AXIS_ANGLE", "rotation_axis_angle", 4)]
+ROTATION_CHANNELS = [
+    ("XYZ", "rotation_euler", 3),
+    ("QUATERNION", "rotation_quaternion", 4),
+    ("AXIS_ANGLE", "rotation_axis_angle", 4),
+]
 
 
 @pytest.mark.parametrize("value", NONFINITE + [1e30], ids=ids(NONFINITE + [1e30]))
@@ -110,10 +115,14 @@ ROTATION_CHANNELS = [("XYZ", "rotation_euler", 3), ("QUATERNION", "rotation_quat
 def test_bad_rotation_key_value_is_refused_naming_the_channel(scene, value, mode, data_path, count):
     obj = keyed_path("Spinner")
     obj.rotation_mode = mode
-    rest = {"rotation_euler": [0.0, 0.0, 0.0], "rotation_quaternion": [1.0, 0.0, 0.0, 0.0], "rotation_axis_angle": [0.5, 0.0, 0.0, 1.0]}[data_path]
+    rest = {
+        "rotation_euler": [0.0, 0.0, 0.0],
+        "rotation_quaternion": [1.0, 0.0, 0.0, 0.0],
+        "rotation_axis_angle": [0.5, 0.0, 0.0, 1.0],
+    }[data_path]
     for i in range(count):
         key_channel(obj, data_path, i, [1.0, 30.0, 60.0], [rest[i], rest[i] + 0.2, rest[i]])
-    baked_fcurves(obj, data_path)[count - 1].keyframe_points[1].co[1] = value
+    set_key(baked_fcurves(obj, data_path)[count - 1], 1, 1, value)
     assert_refused(
         lambda: api.bake_path(obj, orientation="KEYS"),
         names=["Spinner"],
@@ -127,7 +136,7 @@ def test_bad_rotation_key_frame_is_refused_naming_the_channel(scene, value):
     obj = keyed_path("Spinner")
     for i in range(3):
         key_channel(obj, "rotation_euler", i, [1.0, 30.0, 60.0], [0.0, 0.3, 0.0], update=False)
-    baked_fcurves(obj, "rotation_euler")[2].keyframe_points[1].co[0] = value
+    set_key(baked_fcurves(obj, "rotation_euler")[2], 1, 0, value)
     assert_refused(
         lambda: api.bake_path(obj, orientation="KEYS"),
         names=["Spinner"],
@@ -240,7 +249,17 @@ def test_bake_paths_refuses_the_same_options(scene, option, value):
     assert_refused(lambda: api.bake_paths([obj, other], **kwargs), names=[option], values=[value])
 
 
-TINY_ACCEPTED = ["alpha", "tension", "continuity", "bias", "frame_start", "bank", "max_bank", "bank_smoothing", "accel_end"]
+TINY_ACCEPTED = [
+    "alpha",
+    "tension",
+    "continuity",
+    "bias",
+    "frame_start",
+    "bank",
+    "max_bank",
+    "bank_smoothing",
+    "accel_end",
+]
 
 
 @pytest.mark.parametrize("option", TINY_ACCEPTED)
@@ -315,7 +334,7 @@ def test_interpolate_option_beyond_its_range_is_refused(scene, option, value):
 def test_interpolate_refuses_a_nonfinite_key_naming_channel_and_value(scene, method, output, where, value):
     obj = empty("Dial")
     fcurve = key_channel(obj, "location", 2, [1.0, 10.0, 25.0, 40.0], [0.0, 2.0, -1.0, 3.0], update=False)
-    fcurve.keyframe_points[2].co[0 if where == "frame" else 1] = value
+    set_key(fcurve, 2, 0 if where == "frame" else 1, value)
     assert_refused(
         lambda: api.interpolate_fcurves([fcurve], method, scope="ALL", output=output),
         channel=("location", 2),
@@ -365,7 +384,9 @@ def test_fraction_going_backwards_is_refused(scene):
         lambda: api.bake_path(obj, timing="CURVE", timing_mode="FRACTION", frame_start=1, frame_end=60),
         names=["Rocket", "pathpace_timing"],
     )
-    assert any(abs(n - 0.8) < 1e-3 or abs(n - 0.4) < 1e-3 for n in np.array([float(x) for x in _numbers(message)])), message
+    assert any(abs(n - 0.8) < 1e-3 or abs(n - 0.4) < 1e-3 for n in np.array([float(x) for x in _numbers(message)])), (
+        message
+    )
 
 
 def _numbers(message):
