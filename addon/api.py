@@ -47,6 +47,18 @@ def _describe(fcurve):
     return f"{fcurve.data_path}[{fcurve.array_index}]"
 
 
+def _checked_list(items, name, kind):
+    """``items`` as a list whose every entry is a ``kind`` (a bpy type); TypeError naming the first
+    entry that is not."""
+    if isinstance(items, (str, bytes)) or not hasattr(items, "__iter__"):
+        raise TypeError(f"{name} must be a list of {kind.__name__} datablocks, got {type(items).__name__}")
+    items = list(items)
+    for index, item in enumerate(items):
+        if not isinstance(item, kind):
+            raise TypeError(f"{name}[{index}] must be a {kind.__name__}, got {type(item).__name__} {item!r}")
+    return items
+
+
 def selected_fcurves(objects):
     """Selected (``fcurve.select``) F-curves of the objects' actions."""
     result = []
@@ -95,14 +107,21 @@ def interpolate_fcurves(
 
 def interpolate(fcurves, options):
     """:func:`interpolate_fcurves` with an :class:`~pathpace.core.options.InterpolateOptions`."""
+    if not isinstance(options, InterpolateOptions):
+        raise TypeError(f"options must be an InterpolateOptions, got {type(options).__name__}")
+    fcurves = _checked_list(fcurves, "fcurves", bpy.types.FCurve)
     summary = InterpolationSummary()
     planned = []
     for fcurve in fcurves:
-        if fcurve.lock or fcurve.hide:
-            summary.warnings.append(f"{_describe(fcurve)}: {'locked' if fcurve.lock else 'hidden'}, skipped")
+        linked = compat.not_editable_reason(fcurve.id_data)
+        if linked is not None or fcurve.lock or fcurve.hide:
+            why = "locked" if fcurve.lock else "hidden" if linked is None else f"its action is {linked}"
+            summary.warnings.append(f"{_describe(fcurve)}: {why}, skipped")
             continue
         try:
-            plan = keyframes.plan_interpolation(sources.read_keys(fcurve), options)
+            plan = keyframes.plan_interpolation(
+                sources.read_keys(fcurve), options, key_merge_distance=compat.KEY_MERGE_DISTANCE
+            )
         except ValueError as error:
             raise ValueError(f"{_describe(fcurve)}, {error}") from None
         if plan is None:
@@ -121,8 +140,11 @@ def interpolate(fcurves, options):
 
 def _bake_options(arguments):
     """The BakeOptions of a call's keyword arguments (its ``locals()``; a test keeps the
-    signatures and the dataclass in step)."""
-    return BakeOptions(**{name: arguments[name] for name in BakeOptions.names()})
+    signatures and the dataclass in step). ``curve`` may be the curve object itself."""
+    values = {name: arguments[name] for name in BakeOptions.names()}
+    if isinstance(values["curve"], bpy.types.Object):
+        values["curve"] = values["curve"].name
+    return BakeOptions(**values)
 
 
 def bake_path(
@@ -189,6 +211,8 @@ def bake_path(
     Every check and computation happens before anything is written: a ValueError (bad option,
     missing keys, locked F-curve, ...) leaves every datablock as it was.
     """
+    if not isinstance(obj, bpy.types.Object):
+        raise TypeError(f"obj must be an Object, got {type(obj).__name__} {obj!r}")
     return bake([obj], _bake_options(locals()), progress=progress)[0]
 
 
@@ -244,9 +268,10 @@ def _check_no_ancestors(objects):
             ancestor = ancestor.parent
 
 
-def _naming(obj, objects, error):
-    """With several objects, an error says which one it is about."""
-    return ValueError(f"{obj.name}: {error}" if len(objects) > 1 else str(error))
+def _naming(obj, error):
+    """An error names the object it is about (unless its message does already)."""
+    message = str(error)
+    return ValueError(message if f"'{obj.name}'" in message else f"'{obj.name}': {message}")
 
 
 def plan_bakes(objects, options, *, progress=None):
@@ -257,7 +282,7 @@ def plan_bakes(objects, options, *, progress=None):
     """
     if not isinstance(options, BakeOptions):
         raise TypeError(f"options must be a BakeOptions, got {type(options).__name__}")
-    objects = list(objects)
+    objects = _checked_list(objects, "objects", bpy.types.Object)
     context = bpy.context
     scene = context.scene
     context.view_layer.update()  # matrices of objects moved since the last update
@@ -274,7 +299,7 @@ def plan_bakes(objects, options, *, progress=None):
     for n, obj in enumerate(objects):
         try:
             path = sources.bake_source(obj, options, scene)
-            frames = planning.bake_frames(path, options)
+            frames = planning.bake_frames(path, options, key_merge_distance=compat.KEY_MERGE_DISTANCE)
             timing_values = (
                 sources.property_values(obj, options.timing_property, frames) if options.timing == "CURVE" else None
             )
@@ -290,7 +315,7 @@ def plan_bakes(objects, options, *, progress=None):
             sources.check_writable(obj, options)
             motions.append((obj, motion, sources.bake_warnings(obj, options)))
         except ValueError as error:
-            raise _naming(obj, objects, error) from None
+            raise _naming(obj, error) from None
     plans = []
     for n, (obj, motion, warnings) in enumerate(motions):
         try:
@@ -299,15 +324,17 @@ def plan_bakes(objects, options, *, progress=None):
                 if motion.world_space
                 else None
             )
-            plans.append(planning.plan_channels(motion, sources.object_state(obj), options, parents, warnings))
+            plan = planning.plan_channels(motion, sources.object_state(obj), options, parents, warnings)
+            plan.new_action = plan.new_action or sources.needs_local_action(obj)
+            plans.append(plan)
         except ValueError as error:
-            raise _naming(obj, objects, error) from None
+            raise _naming(obj, error) from None
     return plans
 
 
 def bake(objects, options, *, progress=None):
     """:func:`bake_paths` with a :class:`~pathpace.core.options.BakeOptions`."""
-    objects = list(objects)
+    objects = _checked_list(objects, "objects", bpy.types.Object)
     plans = plan_bakes(objects, options, progress=progress)
     summaries = [write.write_bake(obj, plan) for obj, plan in zip(objects, plans, strict=True)]
     if progress is not None:

@@ -8,6 +8,14 @@
   experimental slot types), so a 4.5 run exercises what 5.x runs.
 - Keyframe handle types: ``foreach_set("handle_left_type", ...)`` is silently ignored in 3.4;
   :func:`set_handle_types` checks once whether bulk writes stick and falls back to per-key writes.
+- Key merging: ``fcurve.update()`` in 4.5 and 5.0 merges keys closer than 0.01 frame
+  (BKE_fcurve_deduplicate_keys, compared in float32: keys 0.01 apart partly merge); 3.4.1 keeps
+  keys 0.001 apart. 3.5 - 4.4 cannot be run here; the merge is assumed from 3.5 on, the safe side.
+- A slotted action assigned without a slot animates nothing; :func:`action_without_slot` tells.
+- Enum arrays of linked data: in 3.4, ``foreach_get("interpolation")`` on the keys of an action
+  linked from a library writes junk (80, 114, ... where every key is BEZIER); local data reads
+  fine. :func:`key_interpolations` reads linked keys one by one (on every version: linked data is
+  read, never written, and it is the safe side).
 """
 
 import bpy
@@ -16,6 +24,9 @@ import numpy as np
 BLENDER_VERSION = tuple(bpy.app.version)
 SLOTTED_ACTIONS = BLENDER_VERSION >= (4, 4, 0)
 FCURVE_GROUP_NAME_ARGUMENT = BLENDER_VERSION >= (5, 0, 0)  # fcurve_ensure_for_datablock(group_name=...)
+
+# Keys closer than this many frames are merged by fcurve.update() (0 where Blender keeps them).
+KEY_MERGE_DISTANCE = 0.01 if BLENDER_VERSION >= (3, 5, 0) else 0.0
 
 # Keyframe.handle_left_type enum order (identical in every supported version).
 HANDLE_TYPES = ("FREE", "ALIGNED", "VECTOR", "AUTO", "AUTO_CLAMPED")
@@ -50,6 +61,26 @@ def action_fcurves(id_data, action=None):
         return list(action.fcurves)
     channelbag = _channelbag(id_data, action)
     return list(channelbag.fcurves) if channelbag is not None else []
+
+
+def action_without_slot(id_data):
+    """The action assigned to ``id_data`` when it has no slot (4.4+), so none of its F-curves
+    animate ``id_data``; otherwise None."""
+    anim_data = id_data.animation_data
+    if not SLOTTED_ACTIONS or anim_data is None or anim_data.action is None:
+        return None
+    return anim_data.action if anim_data.action_slot is None else None
+
+
+def not_editable_reason(datablock):
+    """Why Blender would not keep edits of ``datablock`` (linked from a library, or marked not
+    editable: ``ID.is_editable`` exists from 4.x on), or None when it is editable."""
+    library = getattr(datablock, "library", None)
+    if library is not None:
+        return f"linked from the library '{library.filepath}'"
+    if not getattr(datablock, "is_editable", True):
+        return "not editable in this file"
+    return None
 
 
 def assigned_action(id_data):
@@ -106,6 +137,17 @@ def remove_fcurve(id_data, action, fcurve):
         return
     channelbag = _channelbag(id_data, action)
     channelbag.fcurves.remove(fcurve)
+
+
+def key_interpolations(fcurve):
+    """Keyframe.interpolation of every key of ``fcurve`` as enum indices (int32)."""
+    points = fcurve.keyframe_points
+    if not_editable_reason(fcurve.id_data) is None:
+        codes = np.empty(len(points), dtype=np.int32)
+        points.foreach_get("interpolation", codes)
+        return codes
+    items = points[0].bl_rna.properties["interpolation"].enum_items.keys() if len(points) else []
+    return np.array([items.index(key.interpolation) for key in points], dtype=np.int32)
 
 
 _bulk_handle_types_work = None

@@ -4,6 +4,7 @@ import bpy
 
 from .. import api
 from . import compat, properties
+from .write import KeysLost
 
 
 class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
@@ -33,6 +34,10 @@ class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
         except ValueError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}
+        except KeysLost as error:
+            # Written, but not as planned: FINISHED keeps the undo step that restores the curves.
+            self.report({"ERROR"}, str(error))
+            return {"FINISHED"}
         for warning in summary.warnings:
             self.report({"WARNING"}, warning)
         if summary.curves_changed == 0:
@@ -91,6 +96,10 @@ class PATHPACE_OT_bake_path(bpy.types.Operator):
         except ValueError as error:
             self.report({"ERROR"}, str(error))
             return {"CANCELLED"}
+        except KeysLost as error:
+            # Written, but not as planned: FINISHED keeps the undo step that restores the keys.
+            self.report({"ERROR"}, str(error))
+            return {"FINISHED"}
         for summary in summaries:
             for warning in summary.warnings:
                 self.report({"WARNING"}, warning)

@@ -5,13 +5,17 @@ Enum items are derived from the option tables of ``pathpace.core.options`` (the 
 texts below (what the interface shows for each name); defaults are the dataclasses' defaults.
 A name without a text fails at import, so a new option cannot reach the interface unexplained."""
 
-import math
-
 import bpy
 from bpy.props import BoolProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty, StringProperty
 
 from ..core import options as tables
-from ..core.options import MIN_STEP, BakeOptions, InterpolateOptions
+from ..core.options import RANGES, BakeOptions, InterpolateOptions
+
+
+def _limits(name):
+    """The hard limits of a numeric property: the API's range (``options.RANGES``)."""
+    low, high = RANGES[name]
+    return {"min": low, "max": high}
 
 
 def _texts(rows):
@@ -75,13 +79,14 @@ def interpolate_fcurves_properties():
         "scope": EnumProperty(name="Keys", items=SCOPES, default=d.scope),
         "output": EnumProperty(name="Output", items=OUTPUTS, default=d.output),
         "step": FloatProperty(
+            **_limits("step"),
             name="Step",
             default=d.step,
-            min=MIN_STEP,
             soft_max=10.0,
             description="Frames between baked samples (subframes allowed)",
         ),
         "tension": FloatProperty(
+            **_limits("tension"),
             name="Tension",
             default=d.tension,
             soft_min=-1.0,
@@ -89,6 +94,7 @@ def interpolate_fcurves_properties():
             description="0 is Catmull-Rom; 1 flattens the tangents",
         ),
         "continuity": FloatProperty(
+            **_limits("continuity"),
             name="Continuity",
             default=d.continuity,
             soft_min=-1.0,
@@ -96,6 +102,7 @@ def interpolate_fcurves_properties():
             description="Kochanek-Bartels: corners (-1) to overshooting curves (+1)",
         ),
         "bias": FloatProperty(
+            **_limits("bias"),
             name="Bias",
             default=d.bias,
             soft_min=-1.0,
@@ -206,38 +213,45 @@ def bake_path_properties():
     return {
         "source": EnumProperty(name="Source", items=BAKE_SOURCES, default=d["source"]),
         "curve": StringProperty(name="Curve", default=d["curve"], description="The curve object to follow"),
-        "spline_index": IntProperty(name="Spline", default=d["spline_index"], min=0),
+        "spline_index": IntProperty(**_limits("spline_index"), name="Spline", default=d["spline_index"]),
         "interpolation": EnumProperty(name="Interpolation", items=BAKE_INTERPOLATIONS, default=d["interpolation"]),
         "alpha": FloatProperty(
+            **_limits("alpha"),
             name="Alpha",
             default=d["alpha"],
-            min=0.0,
-            max=1.0,
             description="Knot exponent: 0 uniform, 0.5 centripetal, 1 chordal",
         ),
-        "tension": FloatProperty(name="Tension", default=d["tension"], soft_min=-1.0, soft_max=1.0),
-        "continuity": FloatProperty(name="Continuity", default=d["continuity"], soft_min=-1.0, soft_max=1.0),
-        "bias": FloatProperty(name="Bias", default=d["bias"], soft_min=-1.0, soft_max=1.0),
+        "tension": FloatProperty(
+            **_limits("tension"), name="Tension", default=d["tension"], soft_min=-1.0, soft_max=1.0
+        ),
+        "continuity": FloatProperty(
+            **_limits("continuity"), name="Continuity", default=d["continuity"], soft_min=-1.0, soft_max=1.0
+        ),
+        "bias": FloatProperty(**_limits("bias"), name="Bias", default=d["bias"], soft_min=-1.0, soft_max=1.0),
         "timing": EnumProperty(name="Timing", items=BAKE_TIMINGS, default=d["timing"]),
         "frame_start": FloatProperty(
+            **_limits("frame_start"),
             name="Start",
             options={"SKIP_SAVE"},
             default=1.0,
             description="First baked frame (default: first key, or the scene start)",
         ),
         "frame_end": FloatProperty(
+            **_limits("frame_end"),
             name="End",
             options={"SKIP_SAVE"},
             default=250.0,
             description="Last baked frame (default: last key, or the scene end)",
         ),
         "accel_end": FloatProperty(
+            **_limits("accel_end"),
             name="Accel End",
             options={"SKIP_SAVE"},
             default=0.0,
             description="Frame where acceleration ends (default: a third in)",
         ),
         "decel_start": FloatProperty(
+            **_limits("decel_start"),
             name="Decel Start",
             options={"SKIP_SAVE"},
             default=0.0,
@@ -250,26 +264,27 @@ def bake_path_properties():
         "forward_axis": EnumProperty(name="Forward", items=AXES, default=d["forward_axis"]),
         "up_axis": EnumProperty(name="Up", items=AXES, default=d["up_axis"]),
         "bank": FloatProperty(
+            **_limits("bank"),
             name="Bank",
             default=d["bank"],
             soft_min=0.0,
             soft_max=100.0,
             description="Roll into turns: radians per unit of lateral acceleration (units/frame²)",
         ),
-        "max_bank": FloatProperty(name="Max Bank", default=d["max_bank"], min=0.0, max=math.pi / 2, subtype="ANGLE"),
+        "max_bank": FloatProperty(**_limits("max_bank"), name="Max Bank", default=d["max_bank"], subtype="ANGLE"),
         "bank_smoothing": FloatProperty(
+            **_limits("bank_smoothing"),
             name="Bank Smoothing",
             default=d["bank_smoothing"],
-            min=0.0,
             description="Window in frames over which the bank angle is smoothed",
         ),
         "rotation_interpolation": EnumProperty(
             name="Rotation", items=ROTATION_METHODS, default=d["rotation_interpolation"]
         ),
         "step": FloatProperty(
+            **_limits("step"),
             name="Step",
             default=d["step"],
-            min=MIN_STEP,
             soft_max=10.0,
             description="Frames between baked keys (subframes allowed)",
         ),

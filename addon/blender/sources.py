@@ -35,9 +35,9 @@ def read_keys(fcurve):
 
     select = np.empty(n, dtype=bool)
     points.foreach_get("select_control_point", select)
-    interpolation = np.empty(n, dtype=np.int32)
-    points.foreach_get("interpolation", interpolation)
-    return Keys(vectors("co"), vectors("handle_left"), vectors("handle_right"), select, interpolation)
+    return Keys(
+        vectors("co"), vectors("handle_left"), vectors("handle_right"), select, compat.key_interpolations(fcurve)
+    )
 
 
 def can_evaluate_in_bulk(fcurve):
@@ -45,9 +45,7 @@ def can_evaluate_in_bulk(fcurve):
     no modifiers, and only CONSTANT / LINEAR / BEZIER keys."""
     if len(fcurve.modifiers) or len(fcurve.keyframe_points) == 0:
         return False
-    interpolation = np.empty(len(fcurve.keyframe_points), dtype=np.int32)
-    fcurve.keyframe_points.foreach_get("interpolation", interpolation)
-    return bool(np.all(np.isin(interpolation, keyframes.BULK_INTERPOLATIONS)))
+    return bool(np.all(np.isin(compat.key_interpolations(fcurve), keyframes.BULK_INTERPOLATIONS)))
 
 
 def evaluate_fcurve(fcurve, frames):
@@ -77,12 +75,25 @@ def _channel_fcurves(obj, data_path, count):
     return [found.get(i) for i in range(count)]
 
 
+def _check_keys_finite(obj, fcurve, co):
+    """Key frames and values as Blender stores them must be finite (named by object and channel)."""
+    bad = np.flatnonzero(~np.all(np.isfinite(co), axis=1))
+    if bad.size:
+        i = int(bad[0])
+        frame, value = co[i]
+        what = f"frame {frame:g}" if not np.isfinite(frame) else f"value {value:g} at frame {frame:g}"
+        raise ValueError(
+            f"'{obj.name}' {fcurve.data_path}[{fcurve.array_index}] key {i} has {what}: keys must be finite"
+        )
+
+
 def keyed_channels(obj, data_path, count, defaults):
     """Union of the key frames of ``data_path``'s channels and every channel's value there.
 
     Channels without an F-curve hold ``defaults[i]``. Returns (frames (K,), values (K, count)),
     or (empty, empty) when no channel has keys. Values come from Blender's own evaluation of each
-    F-curve, so whatever interpolation the animator chose is what PathPace reads.
+    F-curve, so whatever interpolation the animator chose is what PathPace reads. Non-finite
+    keys, or values that evaluate to NaN / inf, are refused naming the object and channel.
     """
     fcurves = _channel_fcurves(obj, data_path, count)
     frame_sets = []
@@ -90,7 +101,9 @@ def keyed_channels(obj, data_path, count, defaults):
         if fc is not None and len(fc.keyframe_points):
             co = np.empty(2 * len(fc.keyframe_points), dtype=np.float32)
             fc.keyframe_points.foreach_get("co", co)
-            frame_sets.append(co[0::2].astype(np.float64))
+            co = co.reshape(-1, 2).astype(np.float64)
+            _check_keys_finite(obj, fc, co)
+            frame_sets.append(co[:, 0])
     if not frame_sets:
         return np.empty(0), np.empty((0, count))
     frames = np.unique(np.concatenate(frame_sets))
@@ -100,12 +113,24 @@ def keyed_channels(obj, data_path, count, defaults):
             values[:, i] = defaults[i]
         else:
             values[:, i] = evaluate_fcurve(fc, frames)
+            bad = np.flatnonzero(~np.isfinite(values[:, i]))
+            if bad.size:
+                raise ValueError(
+                    f"'{obj.name}' {data_path}[{i}] evaluates to {values[bad[0], i]:g} at frame {frames[bad[0]]:g}: "
+                    "check its keys' handles and modifiers"
+                )
     return frames, values
 
 
 def path_from_keys(obj):
     """The object's location keys as a path: positions at their key frames (parent space)."""
     frames, points = keyed_channels(obj, "location", 3, tuple(obj.location))
+    unslotted = compat.action_without_slot(obj)
+    if len(frames) == 0 and unslotted is not None:
+        raise ValueError(
+            f"'{obj.name}' has the action '{unslotted.name}' assigned but no action slot, so none of its keys "
+            "animate it: pick a slot (Object Properties > Animation) and bake again"
+        )
     if len(frames) < 2:
         raise ValueError(f"object '{obj.name}' needs location keys on at least 2 frames, has {len(frames)}")
     return KeyedPath(frames, points)
@@ -234,8 +259,16 @@ def property_values(obj, name, frames):
 
 
 def check_writable(obj, options):
-    """Locked F-curves are never written: refuse before anything changes."""
-    if options.new_action:
+    """Data Blender would not keep, and locked F-curves, are never written: refuse before anything
+    changes. (A linked action on a local object is baked into a new local action instead:
+    :func:`needs_local_action`.)"""
+    reason = compat.not_editable_reason(obj)
+    if reason is not None:
+        raise ValueError(
+            f"'{obj.name}' is {reason}: its animation cannot be changed in this file "
+            "(make it local, or add a library override, and bake again)"
+        )
+    if options.new_action or needs_local_action(obj):
         return  # the bake goes into a fresh copy
     paths = {"location"}
     if options.orientation != "NONE":
@@ -247,6 +280,12 @@ def check_writable(obj, options):
         raise ValueError(f"F-curve(s) {', '.join(locked)} of '{obj.name}' are locked; unlock them to bake")
 
 
+def needs_local_action(obj):
+    """True when the object's action is linked (or not editable): the bake goes into a local copy."""
+    action = compat.assigned_action(obj)
+    return action is not None and compat.not_editable_reason(action) is not None
+
+
 def bake_warnings(obj, options):
     """What the user should know before the bake changes ``obj``."""
     warnings = []
@@ -254,7 +293,12 @@ def bake_warnings(obj, options):
     if active:
         warnings.append(f"constraint(s) {', '.join(active)} on '{obj.name}' act on top of the baked channels")
     action = compat.assigned_action(obj)
-    if action is not None and action.users > 1 and not options.new_action:
+    if needs_local_action(obj):
+        warnings.append(
+            f"the action '{action.name}' of '{obj.name}' is {compat.not_editable_reason(action)}: baked into a "
+            f"new local action '{obj.name}PathPace' instead (the linked action is unchanged)"
+        )
+    elif action is not None and action.users > 1 and not options.new_action:
         warnings.append(f"action '{action.name}' has {action.users} users: the bake changes it for all of them")
     return warnings
 

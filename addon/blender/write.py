@@ -11,6 +11,11 @@ from . import compat
 from .sources import read_keys
 
 
+class KeysLost(RuntimeError):
+    """Blender kept fewer keys than were written (it merges keys closer than its merge distance).
+    Raised after writing: the operator reports it and keeps its undo step, which restores the data."""
+
+
 def write_keys(fcurve, keys, changed):
     """Write ``keys``' positions, handles and interpolation back (same key count); keys where
     ``changed`` get FREE handles.
@@ -81,6 +86,12 @@ def replace_range(fcurve, frames, values, frame_start, frame_end, *, keep_ends=F
         interpolation[:kept][start_key] = keyframes.INTERPOLATION_LINEAR
     points.foreach_set("interpolation", interpolation)
     fcurve.update()  # sorts the keys by frame and recomputes automatic handles
+    if len(points) != kept + count:
+        # Planning keeps keys apart by Blender's merge distance; this is the check that it held.
+        raise KeysLost(
+            f"{fcurve.data_path}[{fcurve.array_index}]: Blender kept {len(points)} of the {kept + count} keys written "
+            "(keys too close together are merged); undo (Ctrl+Z) restores the curve"
+        )
     return count
 
 
@@ -102,7 +113,7 @@ def write_bake(obj, plan):
     frames = plan.frames
     original = compat.assigned_action(obj)
     if plan.new_action:
-        if original is not None and original.users <= 1:
+        if original is not None and original.users <= 1 and compat.not_editable_reason(original) is None:
             original.use_fake_user = True  # kept: without a user it would be lost on save
         action = original.copy() if original is not None else bpy.data.actions.new(f"{obj.name}Action")
         action.name = f"{obj.name}PathPace"

@@ -219,6 +219,10 @@ def source_curve(source, options):
 
 # ---- frames and timing ---------------------------------------------------------------------
 
+# A fraction property is read from float32 keys through Blender's Bezier evaluation: steps
+# backwards smaller than this (a few float32 spacings of 1) are rounding, not motion.
+FRACTION_ROUNDING = 1e-6
+
 
 def frame_range(source, options):
     """(start, end): the options' frames, or the first and last key (KEYFRAMES) or the scene's
@@ -234,8 +238,10 @@ def frame_range(source, options):
     return start, end
 
 
-def bake_frames(source, options):
-    """The baked frames: every ``options.step`` from the range's start, the last frame always baked."""
+def bake_frames(source, options, *, key_merge_distance=0.0):
+    """The baked frames: every ``options.step`` from the range's start, the last frame always
+    baked, no two closer than Blender keeps keys apart (``key_merge_distance``, see
+    :func:`~pathpace.core.keyframes.sample_frames`)."""
     start, end = frame_range(source, options)
     step = float(options.step)
     count = int(math.floor((end - start) / step + 1e-9)) + 1
@@ -243,7 +249,7 @@ def bake_frames(source, options):
         raise ValueError(
             f"{count} frames to bake from {start:g} to {end:g} at step {step:g}; at most {MAX_BAKED_FRAMES}"
         )
-    return keyframes.sample_frames(start, end, step)
+    return keyframes.sample_frames(start, end, step, key_merge_distance=key_merge_distance)
 
 
 def _timing(options, frames, timing_values):
@@ -261,19 +267,31 @@ def _timing(options, frames, timing_values):
         )
     values = np.asarray(timing_values, dtype=np.float64)
     name = options.timing_property
+    if not np.all(np.isfinite(values)):
+        bad = int(np.argmax(~np.isfinite(values)))
+        raise ValueError(f"property {name!r} is {values[bad]:g} at frame {frames[bad]:g}: its values must be finite")
     if options.timing_mode == "SPEED":
         if np.any(values < 0):
             bad = int(np.argmax(values < 0))
             raise ValueError(f"speed property {name!r} is negative ({values[bad]:g}) at frame {frames[bad]:g}")
         return Timing.from_speed(frames, values), None
-    outside = (values < -1e-6) | (values > 1 + 1e-6)
+    outside = (values < -FRACTION_ROUNDING) | (values > 1 + FRACTION_ROUNDING)
     if np.any(outside):
         bad = int(np.argmax(outside))
         raise ValueError(
             f"fraction property {name!r} is {values[bad]:g} at frame {frames[bad]:g}; "
             "it must stay within 0 (path start) and 1 (path end)"
         )
-    return None, np.clip(values, 0.0, 1.0)
+    # A fraction that falls would run the object backwards along the path (Timing.from_keys
+    # refuses such keys too); rounding of Blender's float32 keys is not a fall.
+    falls = np.diff(values) < -FRACTION_ROUNDING
+    if np.any(falls):
+        bad = int(np.argmax(falls)) + 1
+        raise ValueError(
+            f"fraction property {name!r} falls from {values[bad - 1]:g} at frame {frames[bad - 1]:g} to "
+            f"{values[bad]:g} at frame {frames[bad]:g}; it must never decrease (the object would run backwards)"
+        )
+    return None, np.maximum.accumulate(np.clip(values, 0.0, 1.0))
 
 
 # ---- motion along the path -----------------------------------------------------------------

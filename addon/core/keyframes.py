@@ -173,20 +173,34 @@ FLOAT32_FRAME_SPACINGS = 8
 SAMPLE_END_MATCH = 1e-4
 
 
-def sample_frames(first, last, step):
-    """Frames every ``step`` from ``first``, always ending exactly on ``last``.
+def sample_frames(first, last, step, *, key_merge_distance=0.0):
+    """Frames every ``step`` from ``first``, always ending exactly on ``last``; no two closer
+    than ``step`` allows, so Blender keeps every one of them.
 
-    Raises ValueError when ``step`` is too small for float32 key frames at ``last``.
+    Blender stores key frames as float32, and from 3.5 on ``fcurve.update()`` merges keys closer
+    than ``key_merge_distance`` (0.01 frame; ``pathpace.blender.compat.KEY_MERGE_DISTANCE``).
+    Raises ValueError when ``step`` is below the merge distance plus FLOAT32_FRAME_SPACINGS
+    float32 spacings at the range's largest frame. A last sample that would fall closer than
+    that to ``last`` is moved onto it.
     """
-    resolution = FLOAT32_FRAME_SPACINGS * float(np.spacing(np.float32(max(abs(first), abs(last)))))
-    if step < resolution:
+    if not (np.isfinite(first) and np.isfinite(last) and np.isfinite(step)) or last < first or step <= 0:
+        raise ValueError(f"cannot sample frames {first:g} to {last:g} every {step:g} frames")
+    largest = max(abs(first), abs(last))
+    resolution = FLOAT32_FRAME_SPACINGS * float(np.spacing(np.float32(largest)))
+    closest = key_merge_distance + resolution
+    if step < closest:
+        if key_merge_distance and step >= resolution:
+            reason = f"Blender merges keys closer than {key_merge_distance:g} frame"
+        else:
+            reason = f"float32 key frames near frame {largest:g} are {resolution / FLOAT32_FRAME_SPACINGS:.3g} apart"
+        raise ValueError(f"step {step:g} is too small: {reason} (the step must be at least {closest:.4g})")
+    if 0 < last - first < closest:
         raise ValueError(
-            f"step {step:g} is below what float32 key frames can hold near frame "
-            f"{max(abs(first), abs(last)):g} (at least {resolution:.3g})"
+            f"frames {first:g} and {last:g} are too close to both hold a key (at least {closest:.4g} apart)"
         )
     count = int(np.floor((last - first) / step + 1e-9)) + 1
     frames = first + step * np.arange(count)
-    if last - frames[-1] <= SAMPLE_END_MATCH:
+    if last - frames[-1] < max(closest, SAMPLE_END_MATCH):
         frames[-1] = last
         return frames
     return np.append(frames, last)
@@ -292,10 +306,44 @@ def _outer_slope(key, handle):
     return 0.0 if dx == 0 else (key[1] - handle[1]) / dx
 
 
-def plan_interpolation(keys, options):
+# Largest magnitude Blender's float32 key storage holds.
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def check_keys(keys):
+    """Key frames and values must be finite and the frames strictly increasing (Blender sorts
+    keys on ``fcurve.update()``; keys written with ``foreach_set`` alone may be out of order)."""
+    frames, values = keys.frames, keys.values
+    for what, array in (("frame", frames), ("value", values)):
+        bad = np.flatnonzero(~np.isfinite(array))
+        if bad.size:
+            i = int(bad[0])
+            raise ValueError(f"key {i} (frame {frames[i]:g}) has {what} {array[i]:g}: key {what}s must be finite")
+    order = np.flatnonzero(np.diff(frames) <= 0)
+    if order.size:
+        i = int(order[0])
+        raise ValueError(
+            f"keys {i} and {i + 1} are not in frame order (frames {frames[i]:g}, {frames[i + 1]:g}): "
+            "sort them (fcurve.update()) and remove duplicates first"
+        )
+
+
+def check_storable(what, array):
+    """Planned key data must fit Blender's float32 storage: NaN, inf or an overflow is refused."""
+    array = np.asarray(array, dtype=np.float64)
+    bad = np.flatnonzero(~np.all(np.isfinite(array) & (np.abs(array) <= FLOAT32_MAX), axis=tuple(range(1, array.ndim))))
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(f"the computed {what} {i} is {array[i]}: beyond the range of Blender's float32 keys")
+
+
+def plan_interpolation(keys, options, *, key_merge_distance=0.0):
     """The :class:`FCurvePlan` making an F-curve with ``keys`` follow ``options.method``'s curve
     (``options``: :class:`~pathpace.core.options.InterpolateOptions`), or None when fewer than
-    2 consecutive keys are in scope. ``keys`` are not modified. Errors name the stretch."""
+    2 consecutive keys are in scope. ``keys`` are not modified. Errors name the key or stretch.
+    ``key_merge_distance``: keys closer than this many frames would be merged by Blender (see
+    :func:`sample_frames`)."""
+    check_keys(keys)
     mask = keys.select if options.scope == "SELECTED" else np.ones(len(keys), dtype=bool)
     runs = stretches(mask)
     if not runs:
@@ -318,8 +366,11 @@ def plan_interpolation(keys, options):
             )
         try:
             if options.output == "BAKE":
-                sample = sample_frames(frames[0], frames[-1], float(options.step))
-                plan.bakes.append((sample, sample_stretch(method, frames, values, sample, **run_options)))
+                step = float(options.step)
+                sample = sample_frames(frames[0], frames[-1], step, key_merge_distance=key_merge_distance)
+                baked = sample_stretch(method, frames, values, sample, **run_options)
+                check_storable("value at sample", baked)
+                plan.bakes.append((sample, baked))
                 continue
             stretch = stretch_as_bezier(method, frames, values, **run_options)
         except ValueError as error:
@@ -329,4 +380,7 @@ def plan_interpolation(keys, options):
         keys.handle_left[first + 1 : last + 1] = stretch.handle_left[1:]
         keys.interpolation[first:last] = INTERPOLATION_BEZIER
         plan.changed[span] = True
+    if plan.changed.any():
+        for what, array in (("key", keys.co), ("left handle", keys.handle_left), ("right handle", keys.handle_right)):
+            check_storable(what, np.where(plan.changed[:, None], array, 0.0))
     return plan

@@ -34,10 +34,39 @@ OUTPUTS = ("HANDLES", "BAKE")
 
 # Smallest step between baked keys, in frames: Blender stores key frames as float32, and below
 # a thousandth of a frame keys stop being editable (sample_frames also refuses steps float32
-# cannot hold at the baked frames).
+# cannot hold at the baked frames, and steps Blender would merge: see blender.compat).
 MIN_STEP = 1e-3
 # Baked frames at most, per object: 10^6 samples is hours of animation at subframe steps.
 MAX_BAKED_FRAMES = 1_000_000
+# Blender's frame limit (MAXFRAME): scene frames, and so baked ranges, lie within +-this.
+MAX_FRAME = 1_048_574.0
+
+# The finite range of every numeric option, (min, max) inclusive: the API refuses values outside
+# (BakeOptions, InterpolateOptions) and the operator properties take them as hard limits.
+#   alpha                  the Barry-Goldman knot exponent: 0 uniform, 0.5 centripetal, 1 chordal
+#   tension, continuity, bias   Kochanek & Bartels' shape parameters, on their paper's domain
+#                          [-1, 1] (tension 1 flattens the tangents to zero; beyond, they reverse)
+#   frames                 Blender's frame range
+#   step                   at least MIN_STEP, at most a whole frame range
+#   bank                   radians of roll per unit of lateral acceleration (units / frame^2)
+#   max_bank               a quarter turn at most: beyond, the up axis would point down
+#   bank_smoothing         a window in frames, at most a whole frame range
+#   spline_index           a curve object's spline, counted from 0
+RANGES = {
+    "alpha": (0.0, 1.0),
+    "tension": (-1.0, 1.0),
+    "continuity": (-1.0, 1.0),
+    "bias": (-1.0, 1.0),
+    "frame_start": (-MAX_FRAME, MAX_FRAME),
+    "frame_end": (-MAX_FRAME, MAX_FRAME),
+    "accel_end": (-MAX_FRAME, MAX_FRAME),
+    "decel_start": (-MAX_FRAME, MAX_FRAME),
+    "step": (MIN_STEP, 2 * MAX_FRAME),
+    "bank": (0.0, 1e6),
+    "max_bank": (0.0, math.pi / 2),
+    "bank_smoothing": (0.0, 2 * MAX_FRAME),
+    "spline_index": (0, 2**31 - 1),
+}
 
 
 def check_choice(name, value, allowed):
@@ -46,14 +75,29 @@ def check_choice(name, value, allowed):
         raise ValueError(f"{name} must be one of {', '.join(allowed)}, got {value!r}")
 
 
-def check_step(step):
-    if not (isinstance(step, (int, float)) and math.isfinite(step) and step >= MIN_STEP):
-        raise ValueError(f"step must be at least {MIN_STEP} frames, got {step!r}")
+def check_number(name, value, *, integer=False):
+    """``value`` must be a real number (an integer when ``integer``) within ``RANGES[name]``."""
+    low, high = RANGES[name]
+    kind = "an integer" if integer else "a number"
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"{name} must be {kind}, got {type(value).__name__} {value!r}")
+    if integer and not (isinstance(value, int) or (math.isfinite(value) and value == int(value))):
+        raise ValueError(f"{name} must be {kind}, got {value!r}")
+    if not (math.isfinite(value) and low <= value <= high):
+        raise ValueError(f"{name} must lie in [{low:g}, {high:g}], got {value!r}")
 
 
 def _check_choices(options, tables):
     for name, allowed in tables.items():
         check_choice(name, getattr(options, name), allowed)
+
+
+def _check_numbers(options, names, *, optional=()):
+    for name in names:
+        value = getattr(options, name)
+        if value is None and name in optional:
+            continue
+        check_number(name, value)
 
 
 @dataclass(frozen=True)
@@ -104,7 +148,15 @@ class BakeOptions:
         )
         if self.forward_axis.lstrip("-") == self.up_axis.lstrip("-"):
             raise ValueError(f"forward_axis {self.forward_axis} and up_axis {self.up_axis} must be different axes")
-        check_step(self.step)
+        frames = ("frame_start", "frame_end", "accel_end", "decel_start")
+        _check_numbers(
+            self,
+            ("alpha", "tension", "continuity", "bias", "bank", "max_bank", "bank_smoothing", "step") + frames,
+            optional=frames,
+        )
+        check_number("spline_index", self.spline_index, integer=True)
+        if not isinstance(self.curve, str):
+            raise TypeError(f"curve must be the name of a curve object, got {type(self.curve).__name__}")
         if self.source == "CURVE" and self.timing == "KEEP":
             raise ValueError("timing KEEP keeps key frames, but a curve object has none: use CONSTANT, EASE or CURVE")
         if self.interpolation == "B_SPLINE" and self.timing == "KEEP" and self.source == "KEYFRAMES":
@@ -135,8 +187,7 @@ class InterpolateOptions:
         _check_choices(
             self, {"method": FCURVE_METHODS, "scope": SCOPES, "output": OUTPUTS, "end": FCURVE_END_CONDITIONS}
         )
-        if self.output == "BAKE":
-            check_step(self.step)
+        _check_numbers(self, ("tension", "continuity", "bias", "step"))
 
     @classmethod
     def names(cls):

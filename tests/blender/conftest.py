@@ -59,10 +59,11 @@ def fcurve_state(fcurve):
     """Everything about the keys that an operation may change, for exact before/after checks."""
     n = len(fcurve.keyframe_points)
     state = {}
-    for attribute, width in (("co", 2), ("handle_left", 2), ("handle_right", 2), ("interpolation", 1)):
-        data = np.empty(n * width, dtype=np.float64 if width == 2 else np.int64)
+    for attribute in ("co", "handle_left", "handle_right"):
+        data = np.empty(n * 2, dtype=np.float64)
         fcurve.keyframe_points.foreach_get(attribute, data)
         state[attribute] = data
+    state["interpolation"] = compat.key_interpolations(fcurve)  # bulk enum reads of linked keys fail in 3.4
     state["handle_types"] = [(k.handle_left_type, k.handle_right_type) for k in fcurve.keyframe_points]
     return state
 

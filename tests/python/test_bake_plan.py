@@ -42,9 +42,9 @@ def test_bake_options_name_the_bad_choice(name, value):
 def test_bake_options_refuse_conflicts_and_small_steps():
     with pytest.raises(ValueError, match="forward_axis -Y and up_axis Y must be different axes"):
         BakeOptions(forward_axis="-Y", up_axis="Y")
-    with pytest.raises(ValueError, match="step must be at least 0.001 frames, got 0.0001"):
+    with pytest.raises(ValueError, match=r"step must lie in \[0.001, 2.09715e\+06\], got 0.0001"):
         BakeOptions(step=1e-4)
-    with pytest.raises(ValueError, match="step must be at least"):
+    with pytest.raises(ValueError, match="step must lie in"):
         BakeOptions(step=math.nan)
     with pytest.raises(ValueError, match="a curve object has none"):
         BakeOptions(source="CURVE", timing="KEEP")
@@ -193,3 +193,41 @@ def test_plan_summary_reports_the_peak():
     assert result.summary.peak_frame == 21.0
     assert result.summary.peak_speed == pytest.approx(2 * result.summary.length / 40.0, rel=1e-9)
     assert "peak speed" in result.summary.message()
+
+
+def test_a_fraction_that_falls_is_refused_with_both_frames():
+    options = BakeOptions(timing="CURVE", timing_mode="FRACTION", step=10.0)
+    frames = bake.bake_frames(keyed(), options)
+    with pytest.raises(ValueError, match="falls from 0.8 at frame 11 to 0.4 at frame 21; it must never decrease"):
+        bake.plan_motion(keyed(), options, frames, timing_values=np.array([0.0, 0.8, 0.4, 0.9, 1.0]))
+    with pytest.raises(ValueError, match="property 'pathpace_timing' is nan at frame 21: its values must be finite"):
+        bake.plan_motion(keyed(), options, frames, timing_values=np.array([0.0, 0.5, np.nan, 0.9, 1.0]))
+    # Holding still is fine, and float32 rounding backwards is not a fall.
+    motion = bake.plan_motion(keyed(), options, frames, timing_values=np.array([0.0, 0.5, 0.5 - 1e-8, 0.9, 1.0]))
+    assert np.all(np.diff(motion.speeds) > -np.inf) and motion.positions.shape == (5, 3)
+
+
+@pytest.mark.parametrize(
+    "name, value, error, message",
+    [
+        ("tension", 1e308, ValueError, r"tension must lie in \[-1, 1\], got 1e\+308"),
+        ("bias", math.nan, ValueError, r"bias must lie in \[-1, 1\], got nan"),
+        ("alpha", -0.1, ValueError, r"alpha must lie in \[0, 1\]"),
+        ("frame_start", -1.7e308, ValueError, r"frame_start must lie in \[-1.04857e\+06, 1.04857e\+06\]"),
+        ("bank_smoothing", math.inf, ValueError, "bank_smoothing must lie in"),
+        ("step", "1", TypeError, "step must be a number, got str '1'"),
+        ("spline_index", math.nan, ValueError, "spline_index must be an integer, got nan"),
+        ("spline_index", 1.5, ValueError, "spline_index must be an integer, got 1.5"),
+        ("curve", 3, TypeError, "curve must be the name of a curve object, got int"),
+    ],
+)
+def test_every_numeric_option_has_a_finite_range(name, value, error, message):
+    with pytest.raises(error, match=message):
+        BakeOptions(**{name: value})
+
+
+def test_interpolate_options_ranges():
+    with pytest.raises(ValueError, match=r"continuity must lie in \[-1, 1\], got 3e\+30"):
+        InterpolateOptions(continuity=3e30)
+    with pytest.raises(ValueError, match="step must lie in"):
+        InterpolateOptions(output="BAKE", step=math.inf)

@@ -32,7 +32,7 @@ def test_sample_frames_end_exactly_on_the_last_frame():
 
 
 def test_sample_frames_refuse_steps_float32_cannot_hold():
-    with pytest.raises(ValueError, match="below what float32 key frames can hold"):
+    with pytest.raises(ValueError, match="step 0.001 is too small: float32 key frames near frame 20001 are 0.00195"):
         keyframes.sample_frames(20000.0, 20001.0, 0.001)
     assert len(keyframes.sample_frames(100.0, 101.0, 0.001)) == 1001
 
@@ -116,3 +116,35 @@ def test_handle_correction_clamps_each_handle_to_its_segment():
     c1, c2 = keyframes.corrected_handles(k1, h1, h2, k2)
     np.testing.assert_allclose(c1, [[3.0, 3.0]])
     np.testing.assert_allclose(c2, h2)
+
+
+def test_sample_frames_keep_blenders_merge_distance():
+    with pytest.raises(ValueError, match="step 0.005 is too small: Blender merges keys closer than 0.01 frame"):
+        keyframes.sample_frames(1.0, 60.0, 0.005, key_merge_distance=0.01)
+    frames = keyframes.sample_frames(1.0, 2.003, 0.25, key_merge_distance=0.01)
+    assert frames[-1] == 2.003 and np.all(np.diff(frames) > 0.01)  # 2.0 moved onto 2.003, not kept 0.003 before it
+    assert np.diff(frames.astype(np.float32)).min() > 0.01
+    with pytest.raises(ValueError, match="frames 5 and 5.004 are too close to both hold a key"):
+        keyframes.sample_frames(5.0, 5.004, 0.02, key_merge_distance=0.01)
+
+
+@pytest.mark.parametrize(
+    "frames, values, message",
+    [
+        ([0.0, np.inf, 3.0], [0.0, 1.0, 2.0], r"key 1 \(frame inf\) has frame inf: key frames must be finite"),
+        ([0.0, 1.0, 3.0], [0.0, np.nan, 2.0], r"key 1 \(frame 1\) has value nan: key values must be finite"),
+        ([0.0, 2.0, 1.0], [0.0, 1.0, 2.0], r"keys 1 and 2 are not in frame order \(frames 2, 1\)"),
+        ([0.0, 1.0, 1.0], [0.0, 1.0, 2.0], r"keys 1 and 2 are not in frame order"),
+    ],
+)
+def test_planning_refuses_keys_blender_would_not_evaluate(frames, values, message):
+    for output in ("HANDLES", "BAKE"):
+        with pytest.raises(ValueError, match=message):
+            keyframes.plan_interpolation(_keys(frames, values), InterpolateOptions(scope="ALL", output=output))
+
+
+def test_planning_refuses_handles_beyond_float32():
+    frames = np.array([0.0, 1.0, 2.0, 3.0])
+    values = np.array([0.0, 3.3e38, -3.3e38, 0.0])
+    with pytest.raises(ValueError, match="beyond the range of Blender's float32 keys"):
+        keyframes.plan_interpolation(_keys(frames, values), InterpolateOptions(method="NATURAL", scope="ALL"))
