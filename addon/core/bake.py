@@ -401,6 +401,8 @@ def plan_channels(motion, state, options, parent_matrices=None, warnings=()):
     channels = {"location": positions}
     if rotations_ is not None:
         channels.update(_rotation_channels(state, rotations_))
+    for data_path, values in channels.items():
+        keyframes.check_storable(f"'{motion.name}' {data_path}", values, motion.frames)
     peak = int(np.argmax(motion.speeds))
     summary = BakeSummary(
         motion.name,

@@ -328,13 +328,15 @@ def check_keys(keys):
         )
 
 
-def check_storable(what, array):
-    """Planned key data must fit Blender's float32 storage: NaN, inf or an overflow is refused."""
+def check_storable(what, array, frames=None):
+    """Planned key data must fit Blender's float32 storage: NaN, inf or an overflow is refused,
+    naming the row (its frame when ``frames`` are given, else its index)."""
     array = np.asarray(array, dtype=np.float64)
     bad = np.flatnonzero(~np.all(np.isfinite(array) & (np.abs(array) <= FLOAT32_MAX), axis=tuple(range(1, array.ndim))))
     if bad.size:
         i = int(bad[0])
-        raise ValueError(f"the computed {what} {i} is {array[i]}: beyond the range of Blender's float32 keys")
+        where = f"at frame {frames[i]:g}" if frames is not None else str(i)
+        raise ValueError(f"the computed {what} {where} is {array[i]}: beyond the range of Blender's float32 keys")
 
 
 def plan_interpolation(keys, options, *, key_merge_distance=0.0):
@@ -369,7 +371,7 @@ def plan_interpolation(keys, options, *, key_merge_distance=0.0):
                 step = float(options.step)
                 sample = sample_frames(frames[0], frames[-1], step, key_merge_distance=key_merge_distance)
                 baked = sample_stretch(method, frames, values, sample, **run_options)
-                check_storable("value at sample", baked)
+                check_storable("value", baked, sample)
                 plan.bakes.append((sample, baked))
                 continue
             stretch = stretch_as_bezier(method, frames, values, **run_options)

@@ -231,3 +231,12 @@ def test_interpolate_options_ranges():
         InterpolateOptions(continuity=3e30)
     with pytest.raises(ValueError, match="step must lie in"):
         InterpolateOptions(output="BAKE", step=math.inf)
+
+
+def test_channel_values_beyond_float32_are_refused_naming_the_object():
+    huge = KEY_POINTS * 1e38  # finite, but the path's positions leave float32's range
+    source = keyed(points=huge)
+    options = BakeOptions(timing="KEEP", interpolation="LINEAR", step=10.0)
+    motion = bake.plan_motion(source, options, bake.bake_frames(source, options))
+    with pytest.raises(ValueError, match=r"the computed 'Mover' location at frame 11 is \[.*\]: beyond the range"):
+        bake.plan_channels(motion, ObjectState(), options)
