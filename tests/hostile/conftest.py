@@ -300,7 +300,7 @@ def _object_snapshot(obj):
         "slot": (anim.action_slot.identifier if anim.action_slot else None)
         if anim and compat.SLOTTED_ACTIONS
         else None,
-        "properties": {key: repr(obj[key]) for key in obj.keys() if not key.startswith("_")},
+        "properties": {key: repr(obj[key]) for key in obj.keys() if not key.startswith("_")},  # noqa: SIM118 (ID properties)
     }
     if obj.type == "CURVE":
         splines = []
@@ -355,13 +355,8 @@ _NUMBER = re.compile(
 
 
 def numbers_in(message):
-    values = []
-    for token in _NUMBER.findall(message):
-        try:
-            values.append(float(token))
-        except ValueError:
-            pass
-    return values
+    # Every token the pattern finds is a float literal Python reads (inf, nan, 1e+30, ...).
+    return [float(token) for token in _NUMBER.findall(message)]
 
 
 def mentions_value(message, value):
@@ -376,9 +371,9 @@ def mentions_value(message, value):
                 return True
             if math.isinf(candidate) and number == candidate:
                 return True
-            if math.isfinite(candidate) and math.isfinite(number):
-                if number == candidate or abs(number - candidate) <= 1e-6 * abs(candidate):
-                    return True
+            finite = math.isfinite(candidate) and math.isfinite(number)
+            if finite and abs(number - candidate) <= 1e-6 * abs(candidate):
+                return True
     return False
 
 

@@ -256,7 +256,7 @@ def test_locked_fcurve_is_skipped_by_interpolate_with_a_warning(scene):
     assert summary.curves_changed == 1
     assert any("location[0]" in w and "lock" in w for w in summary.warnings), summary.warnings
     after = snapshot()["actions"]
-    (name,) = [n for n in before]
+    (name,) = list(before)
     locked_key = next(k for k in before[name]["fcurves"] if k[:2] == ("location", 0))
     assert_unchanged(before[name]["fcurves"][locked_key], after[name]["fcurves"][locked_key])
 

@@ -118,7 +118,8 @@ def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale,
         worst = int(np.argmax(steps - 2 * path_turn))
         assert steps[worst] < 2 * path_turn[worst] + 0.05, (
             f"world {name} axis turns {np.degrees(steps[worst]):.1f} degrees from frame "
-            f"{summary.frames[worst]:g} to {summary.frames[worst + 1]:g}; the path turns {np.degrees(path_turn[worst]):.1f}"
+            f"{summary.frames[worst]:g} to {summary.frames[worst + 1]:g}; "
+            f"the path turns {np.degrees(path_turn[worst]):.1f}"
         )
 
 
