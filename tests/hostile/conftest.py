@@ -371,8 +371,9 @@ def mentions_value(message, value):
                 return True
             if math.isinf(candidate) and number == candidate:
                 return True
+            # Six significant digits (``:g``) are enough to recognise a value.
             finite = math.isfinite(candidate) and math.isfinite(number)
-            if finite and abs(number - candidate) <= 1e-6 * abs(candidate):
+            if finite and abs(number - candidate) <= 1e-5 * abs(candidate):
                 return True
     return False
 

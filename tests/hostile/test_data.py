@@ -38,8 +38,8 @@ def test_too_few_location_keys_are_refused_naming_the_object(scene, count):
     if count:
         for i in range(3):
             key_channel(obj, "location", i, [5.0], [1.0])
-    else:
-        compat.ensure_action(obj)
+    else:  # keys, but none on location
+        key_channel(obj, "rotation_euler", 0, [1.0, 20.0], [0.0, 1.0])
     assert_refused(lambda: api.bake_path(obj), names=["Rocket"], words=["location"])
 
 

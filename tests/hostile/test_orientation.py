@@ -123,7 +123,7 @@ def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale,
         )
 
 
-@pytest.mark.parametrize("scale", [(0.0, 1.0, 1.0), (0.0, 0.0, 0.0), (1.0, 1e-30, 1.0)], ids=["x0", "all0", "tiny"])
+@pytest.mark.parametrize("scale", [(0.0, 1.0, 1.0), (0.0, 0.0, 0.0)], ids=["x0", "all0"])
 @pytest.mark.parametrize("orientation", ["NONE", "TANGENT"])
 def test_zero_scale_parent_is_refused_naming_it(scene, scale, orientation):
     """Row 5: LinAlgError traceback (3.4), 'Singular matrix' (4.5 / 5.0)."""
@@ -136,6 +136,31 @@ def test_zero_scale_parent_is_refused_naming_it(scene, scale, orientation):
         lambda: api.bake_path(
             child, source="CURVE", curve="Track", orientation=orientation, frame_start=1, frame_end=40
         ),
+        names=["Rider"],
+        words=["scale"],
+    )
+
+
+@pytest.mark.parametrize("orientation", ["NONE", "TANGENT"])
+def test_tiny_scale_parent_is_refused_naming_it_or_follows_the_curve(scene, orientation):
+    """A parent scaled by 1e-30 on one axis is invertible: following the curve is a valid answer,
+    a refusal must name the object and the scale."""
+    bezier_curve("Track", HELIX)
+    parent = empty("Thin")
+    parent.scale = (1.0, 1e-30, 1.0)
+    child = empty("Rider", parent=parent)
+    bpy.context.view_layer.update()
+
+    def on_the_curve(summary):
+        assert_all_finite(child)
+        positions, _ = world_frames(child, summary.frames[:1])
+        np.testing.assert_allclose(positions[0], HELIX[0], atol=1e-3)
+
+    refused_or(
+        lambda: api.bake_path(
+            child, source="CURVE", curve="Track", orientation=orientation, frame_start=1, frame_end=40
+        ),
+        on_the_curve,
         names=["Rider"],
         words=["scale"],
     )

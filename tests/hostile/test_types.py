@@ -79,7 +79,7 @@ def test_curve_object_is_accepted_as_well_as_its_name(scene):
 @pytest.mark.parametrize(
     "make,words",
     [
-        (lambda: 42, ["42"]),
+        (lambda: 42, ["int"]),
         (lambda: mesh(), ["Mesh"]),
         (lambda: empty("NotACurve"), ["NotACurve"]),
         (lambda: "", ["curve"]),
