@@ -255,11 +255,13 @@ def _fcurve_snapshot(fcurve):
         state[attribute] = _float_bytes(points, attribute, 2)
     for attribute in ("back", "amplitude", "period"):
         state[attribute] = _float_bytes(points, attribute, 1)
-    interpolation = np.empty(n, dtype=np.int32)
-    points.foreach_get("interpolation", interpolation)
-    state["interpolation"] = interpolation.tobytes()
     if n <= PER_KEY_READ_LIMIT:
-        state["enums"] = [tuple(getattr(k, name) for name in KEY_ENUMS) for k in points]
+        # Per key: 3.4's bulk read of a linked action's interpolation returns junk that varies.
+        state["enums"] = [tuple(getattr(k, name) for name in ("interpolation",) + KEY_ENUMS) for k in points]
+    else:
+        interpolation = np.empty(n, dtype=np.int32)
+        points.foreach_get("interpolation", interpolation)
+        state["interpolation"] = interpolation.tobytes()
     state["modifiers"] = [
         (m.type, m.mute, m.active, m.use_restricted_range, m.frame_start, m.frame_end, m.use_influence, m.influence)
         for m in fcurve.modifiers

@@ -153,10 +153,12 @@ def test_bad_rotation_key_frame_is_refused_naming_the_channel(scene, value):
 @pytest.mark.parametrize("attribute", ["co", "handle_left", "handle_right"])
 def test_bad_bezier_control_point_is_refused_naming_the_curve_and_point(scene, value, attribute):
     curve = bezier_curve("Track", HELIX)
-    point = curve.data.splines[0].bezier_points[3]
-    vector = list(getattr(point, attribute))
-    vector[1] = value
-    setattr(point, attribute, vector)
+    # foreach_set stores inf as given (assigning a vector clamps it to +-FLT_MAX).
+    points = curve.data.splines[0].bezier_points
+    flat = np.empty(3 * len(points), dtype=np.float32)
+    points.foreach_get(attribute, flat)
+    flat[3 * 3 + 1] = value
+    points.foreach_set(attribute, flat)
     bpy.context.view_layer.update()
     mover = empty("Mover")
 
