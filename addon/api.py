@@ -47,22 +47,54 @@ def _describe(fcurve):
     return f"{fcurve.data_path}[{fcurve.array_index}]"
 
 
-def _checked_list(items, name, kind):
-    """``items`` as a list whose every entry is a ``kind`` (a bpy type); TypeError naming the first
-    entry that is not."""
+def _checked_list(items, name, what, accept):
+    """``items`` as a list, each entry passed through ``accept`` (which returns the datablock or
+    None); TypeError naming the first entry that is not ``what``."""
     if isinstance(items, (str, bytes)) or not hasattr(items, "__iter__"):
-        raise TypeError(f"{name} must be a list of {kind.__name__} datablocks, got {type(items).__name__}")
-    items = list(items)
+        raise TypeError(f"{name} must be a list of {what}, got {type(items).__name__} {items!r}")
+    result = []
     for index, item in enumerate(items):
-        if not isinstance(item, kind):
-            raise TypeError(f"{name}[{index}] must be a {kind.__name__}, got {type(item).__name__} {item!r}")
-    return items
+        accepted = accept(item)
+        if accepted is None:
+            raise TypeError(f"{name}[{index}] must be {what}, got {type(item).__name__} {item!r}")
+        result.append(accepted)
+    return result
+
+
+def _object(item):
+    """An Object, or the Object a name names (ValueError when none has it); None for anything else."""
+    if isinstance(item, bpy.types.Object):
+        return item
+    if isinstance(item, str):
+        found = bpy.data.objects.get(item)
+        if found is None:
+            raise ValueError(f"no object named {item!r}")
+        return found
+    return None
+
+
+def _objects(items):
+    return _checked_list(items, "objects", "Objects or object names", _object)
+
+
+def _fcurves(items):
+    return _checked_list(
+        items,
+        "fcurves",
+        "F-curves (bpy.types.FCurve)",
+        lambda item: item if isinstance(item, bpy.types.FCurve) else None,
+    )
+
+
+def _check_progress(progress):
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be a callable taking a fraction, got {type(progress).__name__} {progress!r}")
 
 
 def selected_fcurves(objects):
     """Selected (``fcurve.select``) F-curves of the objects' actions."""
     result = []
-    for obj in objects:
+    for obj in _objects(objects):
         result.extend(fc for fc in compat.action_fcurves(obj) if fc.select)
     return result
 
@@ -109,7 +141,7 @@ def interpolate(fcurves, options):
     """:func:`interpolate_fcurves` with an :class:`~pathpace.core.options.InterpolateOptions`."""
     if not isinstance(options, InterpolateOptions):
         raise TypeError(f"options must be an InterpolateOptions, got {type(options).__name__}")
-    fcurves = _checked_list(fcurves, "fcurves", bpy.types.FCurve)
+    fcurves = _fcurves(fcurves)
     summary = InterpolationSummary()
     planned = []
     for fcurve in fcurves:
@@ -211,9 +243,10 @@ def bake_path(
     Every check and computation happens before anything is written: a ValueError (bad option,
     missing keys, locked F-curve, ...) leaves every datablock as it was.
     """
-    if not isinstance(obj, bpy.types.Object):
-        raise TypeError(f"obj must be an Object, got {type(obj).__name__} {obj!r}")
-    return bake([obj], _bake_options(locals()), progress=progress)[0]
+    target = _object(obj)
+    if target is None:
+        raise TypeError(f"obj must be an Object or an object's name, got {type(obj).__name__} {obj!r}")
+    return bake([target], _bake_options(locals()), progress=progress)[0]
 
 
 def bake_paths(
@@ -282,7 +315,8 @@ def plan_bakes(objects, options, *, progress=None):
     """
     if not isinstance(options, BakeOptions):
         raise TypeError(f"options must be a BakeOptions, got {type(options).__name__}")
-    objects = _checked_list(objects, "objects", bpy.types.Object)
+    objects = _objects(objects)
+    _check_progress(progress)
     context = bpy.context
     scene = context.scene
     context.view_layer.update()  # matrices of objects moved since the last update
@@ -334,7 +368,7 @@ def plan_bakes(objects, options, *, progress=None):
 
 def bake(objects, options, *, progress=None):
     """:func:`bake_paths` with a :class:`~pathpace.core.options.BakeOptions`."""
-    objects = _checked_list(objects, "objects", bpy.types.Object)
+    objects = _objects(objects)
     plans = plan_bakes(objects, options, progress=progress)
     summaries = [write.write_bake(obj, plan) for obj, plan in zip(objects, plans, strict=True)]
     if progress is not None:

@@ -75,19 +75,44 @@ def _channel_fcurves(obj, data_path, count):
     return [found.get(i) for i in range(count)]
 
 
-def _check_keys_finite(obj, fcurve, co):
-    """Key frames and values as Blender stores them must be finite (named by object and channel)."""
+# Largest magnitude of a rotation key PathPace reads (radians for Euler and axis-angle angles,
+# components for quaternions and axes): 10^6 rad still resolves 1e-10 rad, and nothing an animator
+# keys comes near it; beyond it, sines and cosines of float32 keys are noise.
+MAX_ROTATION_KEY = 1e6
+
+
+# Largest magnitude of a timing property's keys: a fraction lies in [0, 1], and relative speeds
+# beyond 10^6 to 1 are not timing but a typing error.
+MAX_TIMING_KEY = 1e6
+
+
+def _check_keys(obj, fcurve, limit=None):
+    """The F-curve's keys as Blender stores them, (K, 2) float64: frames and values finite (and
+    within ``limit``), frames in order; named by object, channel and key."""
+    co = np.empty(2 * len(fcurve.keyframe_points), dtype=np.float32)
+    fcurve.keyframe_points.foreach_get("co", co)
+    co = co.reshape(-1, 2).astype(np.float64)
+    channel = f"'{obj.name}' {fcurve.data_path}[{fcurve.array_index}]"
     bad = np.flatnonzero(~np.all(np.isfinite(co), axis=1))
     if bad.size:
         i = int(bad[0])
         frame, value = co[i]
         what = f"frame {frame:g}" if not np.isfinite(frame) else f"value {value:g} at frame {frame:g}"
+        raise ValueError(f"{channel} key {i} has {what}: keys must be finite")
+    if limit is not None and np.any(np.abs(co[:, 1]) > limit):
+        i = int(np.argmax(np.abs(co[:, 1]) > limit))
+        raise ValueError(f"{channel} key {i} has value {co[i, 1]:g} at frame {co[i, 0]:g}: at most {limit:g} in size")
+    order = np.flatnonzero(np.diff(co[:, 0]) <= 0)
+    if order.size:
+        i = int(order[0])
         raise ValueError(
-            f"'{obj.name}' {fcurve.data_path}[{fcurve.array_index}] key {i} has {what}: keys must be finite"
+            f"{channel} keys {i} and {i + 1} are not in frame order (frames {co[i, 0]:g}, {co[i + 1, 0]:g}): "
+            "sort them (fcurve.update()) and remove duplicates first"
         )
+    return co
 
 
-def keyed_channels(obj, data_path, count, defaults):
+def keyed_channels(obj, data_path, count, defaults, limit=None):
     """Union of the key frames of ``data_path``'s channels and every channel's value there.
 
     Channels without an F-curve hold ``defaults[i]``. Returns (frames (K,), values (K, count)),
@@ -99,11 +124,7 @@ def keyed_channels(obj, data_path, count, defaults):
     frame_sets = []
     for fc in fcurves:
         if fc is not None and len(fc.keyframe_points):
-            co = np.empty(2 * len(fc.keyframe_points), dtype=np.float32)
-            fc.keyframe_points.foreach_get("co", co)
-            co = co.reshape(-1, 2).astype(np.float64)
-            _check_keys_finite(obj, fc, co)
-            frame_sets.append(co[:, 0])
+            frame_sets.append(_check_keys(obj, fc, limit)[:, 0])
     if not frame_sets:
         return np.empty(0), np.empty((0, count))
     frames = np.unique(np.concatenate(frame_sets))
@@ -147,6 +168,22 @@ def _read_vectors(collection, attribute, width):
     return flat.reshape(-1, width).astype(np.float64)
 
 
+def _check_points_finite(curve_object, spline_index, kind, attribute, points):
+    bad = np.flatnonzero(~np.all(np.isfinite(points), axis=1))
+    if bad.size:
+        i = int(bad[0])
+        raise ValueError(
+            f"curve '{curve_object.name}' spline {spline_index}: {kind} point {i} has {attribute} "
+            f"({', '.join(f'{v:g}' for v in points[i])}): control points must be finite"
+        )
+
+
+def _check_matrix_finite(curve_object):
+    world = np.array(curve_object.matrix_world)
+    if not np.all(np.isfinite(world)):
+        raise ValueError(f"curve '{curve_object.name}' has a world matrix that is not finite: {world.tolist()}")
+
+
 def path_from_curve(curve_object, spline_index=0):
     """The spline ``spline_index`` of a curve object as an exact Bezier chain in world space."""
     if curve_object is None or curve_object.type != "CURVE":
@@ -161,10 +198,14 @@ def path_from_curve(curve_object, spline_index=0):
     spline = splines_[spline_index]
     cyclic = bool(spline.use_cyclic_u)
     world = curve_object.matrix_world
+    _check_matrix_finite(curve_object)
     if spline.type == "BEZIER":
-        anchors = _transform(world, _read_vectors(spline.bezier_points, "co", 3))
-        left = _transform(world, _read_vectors(spline.bezier_points, "handle_left", 3))
-        right = _transform(world, _read_vectors(spline.bezier_points, "handle_right", 3))
+        local = {name: _read_vectors(spline.bezier_points, name, 3) for name in ("co", "handle_left", "handle_right")}
+        for name, points in local.items():
+            _check_points_finite(curve_object, spline_index, "Bezier", name, points)
+        anchors = _transform(world, local["co"])
+        left = _transform(world, local["handle_left"])
+        right = _transform(world, local["handle_right"])
         n = len(anchors)
         if n < (2 if not cyclic else 2):
             raise ValueError(f"Bezier spline {spline_index} of '{curve_object.name}' needs at least 2 points, has {n}")
@@ -177,6 +218,7 @@ def path_from_curve(curve_object, spline_index=0):
         curve = splines.Bezier(controls, closed=cyclic)
     elif spline.type in ("POLY", "NURBS"):
         co = _read_vectors(spline.points, "co", 4)
+        _check_points_finite(curve_object, spline_index, spline.type.lower(), "co", co)
         points = _transform(world, co[:, :3])
         if spline.type == "POLY":
             chain = points if not cyclic else np.vstack([points, points[:1]])
@@ -217,8 +259,12 @@ def bake_source(obj, options, scene):
         raise ValueError(f"no curve object named {name!r}" if name else "source CURVE needs a curve object (curve=...)")
     if curve_object == obj:
         raise ValueError(f"object '{obj.name}' cannot follow itself")
+    spline_index = int(options.spline_index)
     return PathSource(
-        obj.name, curve=path_from_curve(curve_object, int(options.spline_index)).curve, scene_range=scene_range
+        obj.name,
+        curve=path_from_curve(curve_object, spline_index).curve,
+        scene_range=scene_range,
+        curve_name=f"curve '{curve_object.name}' spline {spline_index}",
     )
 
 
@@ -238,11 +284,11 @@ def rotation_keys(obj):
     """The object's own rotation keys in its rotation mode (:class:`~pathpace.core.bake.RotationKeys`)."""
     mode = obj.rotation_mode
     if mode == "QUATERNION":
-        frames, values = keyed_channels(obj, "rotation_quaternion", 4, tuple(obj.rotation_quaternion))
+        frames, values = keyed_channels(obj, "rotation_quaternion", 4, tuple(obj.rotation_quaternion), MAX_ROTATION_KEY)
     elif mode == "AXIS_ANGLE":
-        frames, values = keyed_channels(obj, "rotation_axis_angle", 4, tuple(obj.rotation_axis_angle))
+        frames, values = keyed_channels(obj, "rotation_axis_angle", 4, tuple(obj.rotation_axis_angle), MAX_ROTATION_KEY)
     else:
-        frames, values = keyed_channels(obj, "rotation_euler", 3, tuple(obj.rotation_euler))
+        frames, values = keyed_channels(obj, "rotation_euler", 3, tuple(obj.rotation_euler), MAX_ROTATION_KEY)
     return RotationKeys(frames, values, mode)
 
 
@@ -251,6 +297,7 @@ def property_values(obj, name, frames):
     data_path = f'["{name}"]'
     for fcurve in compat.action_fcurves(obj):
         if fcurve.data_path == data_path:
+            _check_keys(obj, fcurve, MAX_TIMING_KEY)
             return evaluate_fcurve(fcurve, frames)
     raise ValueError(
         f"timing CURVE reads the F-curve of the custom property {name!r} of '{obj.name}', "
@@ -289,6 +336,15 @@ def needs_local_action(obj):
 def bake_warnings(obj, options):
     """What the user should know before the bake changes ``obj``."""
     warnings = []
+    paths = {"location"} | ({object_state(obj).rotation_path} if options.orientation != "NONE" else set())
+    muted = [
+        f"{fc.data_path}[{fc.array_index}]" for fc in compat.action_fcurves(obj) if fc.data_path in paths and fc.mute
+    ]
+    if muted and not options.new_action:
+        warnings.append(
+            f"{', '.join(muted)} of '{obj.name}' {'is' if len(muted) == 1 else 'are'} muted: the baked keys "
+            "do not play until unmuted"
+        )
     active = [c.name for c in obj.constraints if not c.mute and c.influence > 0]
     if active:
         warnings.append(f"constraint(s) {', '.join(active)} on '{obj.name}' act on top of the baked channels")
@@ -326,13 +382,29 @@ def parent_chain_is_static(obj):
     return True
 
 
-def _parent_space(obj):
+# A transform's scale (the cube root of |det|) must lie within these: outside, its inverse
+# (world to parent space) loses every significant digit, and a zero scale has none.
+MIN_TRANSFORM_SCALE = 1e-8
+MAX_TRANSFORM_SCALE = 1e8
+
+
+def _parent_space(obj, frame=None):
     """P with world = P @ basis: matrix_world @ matrix_basis^-1, which covers every parent type
     (object, bone, vertex) and matrix_parent_inverse."""
-    try:
-        return np.array(obj.matrix_world) @ np.linalg.inv(np.array(obj.matrix_basis))
-    except np.linalg.LinAlgError:
-        raise ValueError(f"object '{obj.name}' has a zero scale: its parent space cannot be computed") from None
+    where = "" if frame is None else f" at frame {frame:g}"
+
+    def checked(name, matrix):
+        finite = np.all(np.isfinite(matrix))
+        scale = abs(np.linalg.det(matrix[:3, :3])) ** (1.0 / 3.0) if finite else math.nan
+        if not (MIN_TRANSFORM_SCALE <= scale <= MAX_TRANSFORM_SCALE):
+            raise ValueError(
+                f"'{obj.name}'{where}: {name} has the scale {scale:g} (zero or not finite); "
+                f"baking needs a scale from {MIN_TRANSFORM_SCALE:g} to {MAX_TRANSFORM_SCALE:g}"
+            )
+        return matrix
+
+    basis = checked("its own transform", np.array(obj.matrix_basis))
+    return checked("its parent space", np.array(obj.matrix_world) @ np.linalg.inv(basis))
 
 
 def parent_matrices(obj, frames, scene, progress=None):
@@ -349,7 +421,7 @@ def parent_matrices(obj, frames, scene, progress=None):
             whole = math.floor(frame)
             scene.frame_set(int(whole), subframe=float(frame - whole))
             # The object's own animation is what the bake replaces; only its parent chain matters.
-            matrices[n] = _parent_space(obj)
+            matrices[n] = _parent_space(obj, frame)
             if progress is not None and n % 64 == 0:
                 progress(n / len(frames))
     finally:

@@ -58,6 +58,7 @@ class PathSource:
     key_points: np.ndarray | None = None
     curve: object | None = None
     scene_range: tuple = (1.0, 250.0)
+    curve_name: str = ""  # CURVE: what the messages call the path, e.g. "curve 'Path' spline 0"
 
     @property
     def world_space(self):
@@ -207,13 +208,25 @@ def path_curve(points, times, options):
 
 
 def source_curve(source, options):
+    """The path as a curve: the spline through the location keys (repeats dropped unless the keys
+    keep their frames), or the curve object's spline. A path that never leaves its first point
+    is refused in plain words (there is nothing to follow, and no direction to face)."""
     if source.curve is not None:
+        controls = np.asarray(source.curve.to_bezier()).reshape(-1, 3)
+        if np.all(controls == controls[0]):
+            what = source.curve_name or "the curve"
+            raise ValueError(f"every point of {what} is at the same place: there is no path for '{source.name}'")
         return source.curve
-    if options.timing == "KEEP":
-        return path_curve(source.key_points, source.key_frames, options)
     points = _without_repeats(source.key_points)
     if len(points) < 2:
         raise ValueError(f"object '{source.name}' is keyed at one position only: there is no path to follow")
+    if options.interpolation == "B_SPLINE" and len(points) < 4:
+        raise ValueError(
+            f"B_SPLINE needs at least 4 different keyed positions (it approximates them); '{source.name}' has "
+            f"{len(points)}: use CATMULL_ROM, NATURAL or LINEAR"
+        )
+    if options.timing == "KEEP":
+        return path_curve(source.key_points, source.key_frames, options)
     return path_curve(points, None, options)
 
 
@@ -247,7 +260,8 @@ def bake_frames(source, options, *, key_merge_distance=0.0):
     count = int(math.floor((end - start) / step + 1e-9)) + 1
     if count > MAX_BAKED_FRAMES:
         raise ValueError(
-            f"{count} frames to bake from {start:g} to {end:g} at step {step:g}; at most {MAX_BAKED_FRAMES}"
+            f"frame_start {start:g} to frame_end {end:g} at step {step:g} is {count} frames to bake; "
+            f"at most {MAX_BAKED_FRAMES} per object (bake a shorter range, or a larger step)"
         )
     return keyframes.sample_frames(start, end, step, key_merge_distance=key_merge_distance)
 
@@ -274,6 +288,8 @@ def _timing(options, frames, timing_values):
         if np.any(values < 0):
             bad = int(np.argmax(values < 0))
             raise ValueError(f"speed property {name!r} is negative ({values[bad]:g}) at frame {frames[bad]:g}")
+        if not np.any(values > 0):
+            raise ValueError(f"speed property {name!r} is 0 at every baked frame: the object would never move")
         return Timing.from_speed(frames, values), None
     outside = (values < -FRACTION_ROUNDING) | (values > 1 + FRACTION_ROUNDING)
     if np.any(outside):

@@ -157,6 +157,13 @@ class BakeOptions:
         check_number("spline_index", self.spline_index, integer=True)
         if not isinstance(self.curve, str):
             raise TypeError(f"curve must be the name of a curve object, got {type(self.curve).__name__}")
+        for name in ("timing_property",):
+            if not isinstance(getattr(self, name), str):
+                raise TypeError(f"{name} must be a str, got {type(getattr(self, name)).__name__}")
+        if not isinstance(self.new_action, bool):
+            raise TypeError(
+                f"new_action must be True or False, got {type(self.new_action).__name__} {self.new_action!r}"
+            )
         if self.source == "CURVE" and self.timing == "KEEP":
             raise ValueError("timing KEEP keeps key frames, but a curve object has none: use CONSTANT, EASE or CURVE")
         if self.interpolation == "B_SPLINE" and self.timing == "KEEP" and self.source == "KEYFRAMES":

@@ -148,7 +148,7 @@ def test_a_zero_scale_parent_is_a_clear_error(scene):
     child = keyed("Child")
     child.parent = parent
     before = action_state(child)
-    with pytest.raises(ValueError, match="'Child'.*(zero scale|singular|cannot be inverted)"):
+    with pytest.raises(ValueError, match="'Child': its parent space has the scale 0 \\(zero or not finite\\)"):
         api.bake_path(child, source="CURVE", curve=curve, timing="CONSTANT", orientation="TANGENT")
     assert_same_state(before, action_state(child))
 
@@ -204,21 +204,32 @@ def test_a_fraction_that_runs_backwards_is_refused(scene):
     assert_same_state(before, action_state(obj))
 
 
-@pytest.mark.parametrize("bad", [None, "Cube", 3])
+@pytest.mark.parametrize("bad", [None, 3, 2.5])
 def test_wrong_types_are_type_errors_naming_the_entry(scene, bad):
     obj = keyed("Typed")
-    with pytest.raises(TypeError, match=r"objects\[1\] must be a Object, got"):
+    with pytest.raises(TypeError, match=r"objects\[1\] must be Objects or object names, got"):
         api.bake_paths([obj, bad])
-    with pytest.raises(TypeError, match="obj must be an Object"):
+    with pytest.raises(TypeError, match="obj must be an Object or an object's name"):
         api.bake_path(bad)
     fcurve = compat.action_fcurves(obj)[0]
-    with pytest.raises(TypeError, match=r"fcurves\[1\] must be a FCurve"):
+    with pytest.raises(TypeError, match=r"fcurves\[1\] must be F-curves \(bpy.types.FCurve\)"):
         api.interpolate_fcurves([fcurve, bad])
+    with pytest.raises(TypeError, match="objects must be a list of Objects or object names, got str 'Typed'"):
+        api.bake_paths("Typed")
+
+
+def test_objects_may_be_given_by_name(scene):
+    by_object, by_name = keyed("First"), keyed("Second")
+    first = api.bake_path(by_object, step=5.0)
+    second = api.bake_paths(["Second"], step=5.0)[0]
+    assert (first.keys_written, first.length) == (second.keys_written, second.length)
+    with pytest.raises(ValueError, match="no object named 'Nobody'"):
+        api.bake_paths([by_name, "Nobody"])
 
 
 def test_a_mesh_datablock_is_not_an_object(scene):
     mesh = bpy.data.meshes.new("Data")
-    with pytest.raises(TypeError, match=r"objects\[0\] must be a Object, got Mesh"):
+    with pytest.raises(TypeError, match=r"objects\[0\] must be Objects or object names, got Mesh"):
         api.bake_paths([mesh])
     bpy.data.meshes.remove(mesh)
 

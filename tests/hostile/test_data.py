@@ -78,6 +78,14 @@ def test_two_coincident_keys_in_a_path_bake_finite(scene, interpolation, timing)
     points = PATH_POINTS.copy()
     points[2] = points[1]
     obj = keyed_path("Rocket", points=points)
+    if interpolation == "B_SPLINE" and len(np.unique(points, axis=0)) < 4:
+        # An approximating B-spline needs 4 different positions: a plain-words refusal.
+        assert_refused(
+            lambda: api.bake_path(obj, interpolation=interpolation, timing=timing),
+            names=["Rocket"],
+            words=["B_SPLINE", "4 different keyed positions"],
+        )
+        return
     api.bake_path(obj, interpolation=interpolation, timing=timing)
     assert_all_finite(obj)
     for i, fcurve in enumerate(baked_fcurves(obj, "location")):
