@@ -86,9 +86,13 @@ MIRRORS = [(-1.0, 1.0, 1.0), (-1.0, -1.0, 1.0), (2.0, -3.0, 0.5), (1.0, 1.0, -1.
 @pytest.mark.parametrize("scale", MIRRORS, ids=[str(s) for s in MIRRORS])
 def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale, orientation):
     """Row 3: under a parent with a negative scale the forward axis flipped by up to 180 degrees
-    on random frames. The child stays on the curve, its forward axis along the path every frame,
-    and no frame turns more than the path itself does (plus a little for the up axis)."""
+    on random frames. The child stays on the curve and turns, frame to frame, no more than the
+    same bake without a parent does (Frenet frames may flip where the path's own curvature
+    vanishes; that is the path, not the parent). Under a uniform scale the forward and up axes
+    are the unparented bake's exactly: the mirror flips the third (side) axis only."""
     curve = bezier_curve("Track", HELIX)
+    reference = empty("Reference")
+    api.bake_path(reference, source="CURVE", curve="Track", orientation=orientation, frame_start=1, frame_end=80)
     parent = empty("Mirror")
     parent.scale = scale
     parent.rotation_euler = (0.3, -0.2, 0.9)
@@ -98,6 +102,7 @@ def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale,
     summary = api.bake_path(child, source="CURVE", curve="Track", orientation=orientation, frame_start=1, frame_end=80)
     assert_all_finite(child)
     positions, axes = world_frames(child, summary.frames)
+    _, reference_axes = world_frames(reference, summary.frames)
     # On the curve: within a millimetre of a dense sampling of the exact path.
     from pathpace.blender import sources
 
@@ -105,21 +110,21 @@ def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale,
     samples = dense.evaluate(np.linspace(*dense.domain, 20000))
     distances = np.min(np.linalg.norm(positions[:, None, :] - samples[None, :, :], axis=2), axis=1)
     assert distances.max() < 2e-3, f"{distances.max():.2g} off the curve"
-    forward = axes[:, :, 1]
-    path_turn = angles_between(tangents(positions)[1:], tangents(positions)[:-1])
-    along = np.einsum("ij,ij->i", forward[1:-1], tangents(positions)[1:-1])
     # A non-uniform parent scale shears the child's axes: then only continuity is promised.
-    uniform = len({abs(s) for s in scale}) == 1
-    assert not uniform or along.min() > 0.98, (
-        f"forward axis off the path by {np.degrees(np.arccos(along.min())):.1f} degrees"
-    )
+    if len({abs(s) for s in scale}) == 1:
+        for column, name in ((1, "forward (Y)"), (2, "up (Z)")):
+            along = np.einsum("ij,ij->i", axes[:, :, column], reference_axes[:, :, column])
+            assert along.min() > 0.9999, (
+                f"{name} axis off the unparented bake's by {np.degrees(np.arccos(along.min())):.1f} deg"
+            )
     for column, name in ((0, "X"), (1, "Y"), (2, "Z")):
         steps = angles_between(axes[1:, :, column], axes[:-1, :, column])
-        worst = int(np.argmax(steps - 2 * path_turn))
-        assert steps[worst] < 2 * path_turn[worst] + 0.05, (
+        reference_steps = angles_between(reference_axes[1:, :, column], reference_axes[:-1, :, column])
+        worst = int(np.argmax(steps - reference_steps))
+        assert steps[worst] < reference_steps[worst] + 0.05, (
             f"world {name} axis turns {np.degrees(steps[worst]):.1f} degrees from frame "
-            f"{summary.frames[worst]:g} to {summary.frames[worst + 1]:g}; "
-            f"the path turns {np.degrees(path_turn[worst]):.1f}"
+            f"{summary.frames[worst]:g} to {summary.frames[worst + 1]:g}; without the parent "
+            f"{np.degrees(reference_steps[worst]):.1f}"
         )
 
 
