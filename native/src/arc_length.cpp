@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "pathpace/errors.hpp"
+#include "pathpace/limits.hpp"
+#include "pathpace/norms.hpp"
 
 namespace pathpace {
 
@@ -29,6 +31,7 @@ void require_not_nan(double value, const char* name) {
 
 std::size_t require_uniform_count(std::size_t count) {
   if (count < 2) fail("uniform sampling needs count >= 2 (the two ends included), got ", count);
+  require_sample_count(count, "count");
   return count;
 }
 
@@ -86,19 +89,35 @@ ArcLength::ArcLength(PiecewiseCubic curve, double tolerance) : curve_(std::move(
   require_tolerance(tolerance_);
   // The whole error budget is relative to the length; the inverse is exact to the precision
   // distance() itself carries.
+  derivatives_.resize(curve_.segment_count());
+  for (std::size_t k = 0; k < curve_.segment_count(); ++k) {
+    const CubicSegment& s = curve_.segment(k);
+    const int exponent = binary_exponent(
+        std::max({largest_magnitude(s.c1), largest_magnitude(2.0 * s.c2), largest_magnitude(3.0 * s.c3)}));
+    derivatives_[k] = {scaled_by_power_of_two(s.c1, -exponent), scaled_by_power_of_two(2.0 * s.c2, -exponent),
+                       scaled_by_power_of_two(3.0 * s.c3, -exponent), exponent};
+  }
   SpeedIntegralOptions options;
   options.relative = tolerance_;
   options.inverse_relative = kParameterDistanceTolerance;
   integral_ = SpeedIntegral(curve_.knots(), speed(), options, [this](std::size_t k, std::vector<double>& breaks) {
-    speed_minima(curve_.segment(k), breaks);
+    // The minima of the speed are those of the segment scaled by 2^-e (a positive factor, exact),
+    // whose dot products neither underflow nor overflow.
+    const CubicSegment& s = curve_.segment(k);
+    const int e = derivatives_[k].exponent;
+    CubicSegment scaled;
+    scaled.c1 = scaled_by_power_of_two(s.c1, -e);
+    scaled.c2 = scaled_by_power_of_two(s.c2, -e);
+    scaled.c3 = scaled_by_power_of_two(s.c3, -e);
+    speed_minima(scaled, breaks);
   });
   require_positive_length(length(), "ArcLength");
 }
 
 double ArcLength::Speed::operator()(std::size_t k, double u) const {
-  // dP/du = c1 + 2 c2 u + 3 c3 u^2; the unused dvec4 components are zero.
-  const CubicSegment& s = curve.segment(k);
-  return glm::length(s.c1 + u * (2.0 * s.c2 + u * (3.0 * s.c3)));
+  // dP/du = c1 + 2 c2 u + 3 c3 u^2 = 2^e (d0 + u (d1 + u d2)); the unused dvec4 components are zero.
+  const ScaledDerivative& d = derivatives[k];
+  return std::ldexp(glm::length(d.d0 + u * (d.d1 + u * d.d2)), d.exponent);
 }
 
 double ArcLength::distance(double t) const {
@@ -179,6 +198,7 @@ std::vector<Point> ArcLength::sample_uniform(std::size_t count) const { return u
 
 ArcLengthTable::ArcLengthTable(PiecewiseCubic curve, std::size_t samples) : curve_(std::move(curve)) {
   if (samples < 1) fail("an arc-length table needs samples >= 1 parameter steps, got ", samples);
+  require_sample_count(samples, "an arc-length table's samples");
   const double begin = curve_.t_begin(), end = curve_.t_end();
   parameters_.resize(samples + 1);
   distances_.resize(samples + 1);
@@ -190,7 +210,7 @@ ArcLengthTable::ArcLengthTable(PiecewiseCubic curve, std::size_t samples) : curv
     const double t = i == samples ? end : begin + (end - begin) * static_cast<double>(i) / static_cast<double>(samples);
     const Point p = curve_.evaluate(t);
     parameters_[i] = t;
-    distances_[i] = distances_[i - 1] + glm::length(p - previous);
+    distances_[i] = distances_[i - 1] + scaled_length(p - previous);
     previous = p;
   }
   require_positive_length(length(), "ArcLengthTable");

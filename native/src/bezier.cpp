@@ -2,6 +2,7 @@
 
 #include "pathpace/errors.hpp"
 #include "pathpace/knots.hpp"
+#include "pathpace/limits.hpp"
 
 namespace pathpace {
 
@@ -45,6 +46,10 @@ namespace {
 
 void require_bezier_arguments(const std::vector<Point>& controls, int derivative) {
   if (controls.empty()) fail("a Bezier curve needs at least 1 control point, got 0");
+  if (controls.size() > kMaxBezierControlPoints)
+    fail("a single Bezier curve takes at most ", kMaxBezierControlPoints, " control points (degree ",
+         kMaxBezierControlPoints - 1, ": de Casteljau costs degree^2 / 2 per point), got ", controls.size(),
+         "; use a Bezier path of cubic segments for long curves");
   if (derivative < 0) fail("derivative must be >= 0, got ", derivative);
 }
 

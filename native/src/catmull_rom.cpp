@@ -4,6 +4,7 @@
 
 #include "pathpace/errors.hpp"
 #include "pathpace/knots.hpp"
+#include "pathpace/limits.hpp"
 
 namespace pathpace {
 
@@ -40,7 +41,7 @@ PiecewiseCubic catmull_rom(const std::vector<Point>& points, int dimension,
   require_point_count(points.size(), options.closed ? 3 : 2,
                       options.closed ? "a closed Catmull-Rom curve" : "a Catmull-Rom curve");
   require_finite_points(points, dimension, "points");
-  require_finite(options.tension, "tension");
+  require_shape_parameter(options.tension, "tension");
   const std::vector<double> knots = resolve_knots(points, times, options.alpha, options.closed);
   std::vector<Point> tangents = catmull_rom_tangents(points, knots, options.closed);
   const double scale = 1.0 - options.tension;

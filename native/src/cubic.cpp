@@ -43,6 +43,22 @@ PiecewiseCubic::PiecewiseCubic(std::vector<double> knots, std::vector<CubicSegme
     fail("a piecewise cubic with ", segments_.size(), " segments needs ", segments_.size() + 1, " knots, got ",
          knots_.size());
   require_strictly_increasing(knots_, "knots");
+  // Finite points can still give inf coefficients (differences and tangents of points near 1e308
+  // overflow); such a curve would write inf keys and handles, so it is refused here, once for every
+  // builder, naming the segment by its first point and knot.
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    const CubicSegment& s = segments_[k];
+    const Point* c[4] = {&s.c0, &s.c1, &s.c2, &s.c3};
+    for (int j = 0; j < 4; ++j)
+      for (int d = 0; d < dimension_; ++d)
+        if (!std::isfinite((*c[j])[d]))
+          fail("the curve's segment ", k, " (from t = ", knots_[k], ", starting at the point (", s.c0[0],
+               dimension_ > 1 ? ", " : "", dimension_ > 1 ? format_number(s.c0[1]) : "", dimension_ > 2 ? ", " : "",
+               dimension_ > 2 ? format_number(s.c0[2]) : "", dimension_ > 3 ? ", " : "",
+               dimension_ > 3 ? format_number(s.c0[3]) : "", ")) has the non-finite coefficient c", j, "[", d,
+               "] = ", (*c[j])[d],
+               ": the points are too large for double precision (their differences or tangents overflow)");
+  }
   // Components past the dimension stay exactly zero, so dvec4 norms are D-dimensional norms.
   for (auto& s : segments_)
     for (int d = dimension_; d < 4; ++d) s.c0[d] = s.c1[d] = s.c2[d] = s.c3[d] = 0.0;
@@ -147,6 +163,9 @@ void PiecewiseCubic::evaluate_many(const double* t, std::size_t count, int deriv
   require_derivative(derivative);
   std::size_t hint = 0;
   for (std::size_t i = 0; i < count; ++i) {
+    // Named by index here: a NaN in a bulk call usually comes from a step or a range upstream
+    // (start + i * inf), and the index says which sample it was.
+    if (std::isnan(t[i])) fail("parameters[", i, "] must not be NaN (of ", count, " parameters)");
     const Point p = evaluate_hinted(t[i], derivative, hint);
     for (int d = 0; d < dimension_; ++d) out[i * dimension_ + d] = p[d];
   }

@@ -4,6 +4,7 @@
 #include "pathpace/errors.hpp"
 #include "pathpace/hermite.hpp"
 #include "pathpace/knots.hpp"
+#include "pathpace/limits.hpp"
 
 namespace pathpace {
 
@@ -14,10 +15,7 @@ std::vector<double> per_key(const std::vector<double>& values, std::size_t point
   if (values.size() != 1 && values.size() != point_count)
     fail(name, " must be one value or one per point (", point_count, "), got ", values.size(), " values");
   for (std::size_t i = 0; i < values.size(); ++i)
-    if (!std::isfinite(values[i])) {
-      if (values.size() == 1) fail(name, " must be finite, got ", values[i]);
-      fail(name, "[", i, "] must be finite, got ", values[i]);
-    }
+    require_shape_parameter(values[i], name, values.size() == 1 ? -1 : static_cast<long>(i));
   return values.size() == 1 ? std::vector<double>(point_count, values[0]) : values;
 }
 

@@ -6,6 +6,7 @@
 #include <glm/matrix.hpp>
 
 #include "pathpace/errors.hpp"
+#include "pathpace/norms.hpp"
 
 namespace pathpace {
 
@@ -140,11 +141,18 @@ double rotation_angle_between(const Quat& a, const Quat& b) {
 
 Quat checked_unit_quaternion(const Quat& q, std::size_t index, const char* name) {
   require_finite_quaternion(q, index, name);
-  const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  if (norm < kMinQuaternionNorm)
+  // Scale-safe: q is first scaled by a power of two (exact) so its largest entry lies in
+  // [0.5, 1); squaring then neither overflows (1e155^2 = inf made such a key the zero quaternion,
+  // and every value of the spline NaN) nor underflows.
+  const int exponent = scale_exponent(q);
+  const Quat scaled = scaled_by_power_of_two(q, -exponent);
+  const double scaled_norm = std::sqrt(scaled.w * scaled.w + scaled.x * scaled.x + scaled.y * scaled.y +
+                                       scaled.z * scaled.z);
+  const double norm = std::ldexp(scaled_norm, exponent);
+  if (!(norm >= kMinQuaternionNorm))
     fail(name, "[", index, "] = (", q.w, ", ", q.x, ", ", q.y, ", ", q.z, ") has norm ", norm,
          ", too small to be a rotation (needs at least ", kMinQuaternionNorm, ")");
-  return q / norm;
+  return scaled / scaled_norm;
 }
 
 void make_sign_continuous(Quat* q, std::size_t count) {
@@ -244,6 +252,10 @@ void world_to_parent_space(const std::vector<glm::dmat4>& parents, std::vector<V
       if (glm::determinant(glm::dmat3(p)) == 0.0) fail("parent matrix [", i, "] is singular (a zero scale)");
       inverse = glm::inverse(p);
     }
+    // Checked before the transform: inf * 0 in the product would reach the builders as NaN
+    // ("points[1][1] must be finite, got -nan"), naming neither the key nor its value.
+    for (int d = 0; d < 3; ++d)
+      if (!std::isfinite(positions[i][d])) fail("positions[", i, "][", d, "] must be finite, got ", positions[i][d]);
     positions[i] = Vec3(inverse * glm::dvec4(positions[i], 1.0));
     const Quat q = checked_unit_quaternion(rotations[i], i, "quaternions");
     rotations[i] = matrix_to_quaternion(nearest_rotation(glm::dmat3(inverse) * quaternion_to_matrix(q)));

@@ -7,6 +7,7 @@
 
 #include "pathpace/errors.hpp"
 #include "pathpace/knots.hpp"
+#include "pathpace/limits.hpp"
 
 namespace pathpace {
 
@@ -15,9 +16,7 @@ namespace {
 // Adaptive angle integration stops refining at this depth (panels of 2^-40 of a segment).
 constexpr int kMaxAngleDepth = 40;
 
-void require_kb_parameter(double value, const char* name) {
-  if (!std::isfinite(value) || value < -1.0 || value > 1.0) fail(name, " must be in [-1, 1], got ", value);
-}
+void require_kb_parameter(double value, const char* name) { require_shape_parameter(value, name); }
 
 }  // namespace
 

@@ -286,10 +286,10 @@ TEST(KochanekBartels, BadParametersAreRejectedNamingThem) {
             "tension must be one value or one per point (3), got 2 values");
   o.tension = {0.0};
   o.bias = {0.0, NAN, 0.0};
-  EXPECT_EQ(message_of([&] { kochanek_bartels(p, 2, std::nullopt, o); }), "bias[1] must be finite, got nan");
+  EXPECT_EQ(message_of([&] { kochanek_bartels(p, 2, std::nullopt, o); }), "bias[1] must be in [-1, 1], got nan");
   o.bias = {0.0};
   o.continuity = {INFINITY};
-  EXPECT_EQ(message_of([&] { kochanek_bartels(p, 2, std::nullopt, o); }), "continuity must be finite, got inf");
+  EXPECT_EQ(message_of([&] { kochanek_bartels(p, 2, std::nullopt, o); }), "continuity must be in [-1, 1], got inf");
   o.continuity = {0.0};
   o.closed = true;
   EXPECT_EQ(message_of([&] {

@@ -55,8 +55,12 @@ class ArcLength {
   const PiecewiseCubic& curve() const { return curve_; }
   double tolerance() const { return tolerance_; }
   double length() const { return integral_.total(); }
-  // Number of adaptive sub-intervals (at least two per segment): a diagnostic of the work done.
+  // Number of adaptive sub-intervals (at least two per segment): a diagnostic of the work done,
+  // bounded by SpeedIntegral's kMaxPanelsPerSegment per segment whatever the curve.
   std::size_t interval_count() const { return integral_.interval_count(); }
+  // Sum of the error estimates of panels accepted at the depth or panel cap without meeting the
+  // tolerance (0 for every curve that meets it; a cusp or a non-smooth speed may leave some).
+  double unsettled_error() const { return integral_.unsettled_error(); }
 
   // Arc length from t_begin to t (distance units); t is clamped to [t_begin, t_end]. NaN throws.
   double distance(double t) const;
@@ -79,16 +83,25 @@ class ArcLength {
   std::vector<Point> sample_uniform(std::size_t count) const;
 
  private:
+  // dP/du of segment k = 2^exponent (d0 + d1 u + d2 u^2) with d0 = c1, d1 = 2 c2, d2 = 3 c3 scaled
+  // by the power of two 2^-exponent that brings their largest entry into [0.5, 1) (exact, see
+  // norms.hpp): the squares in |dP/du| neither underflow for a curve at 1e-158 nor overflow at
+  // 1e155, so every scale costs the same panels as a unit curve and keeps the relative tolerance.
+  struct ScaledDerivative {
+    Point d0{0.0}, d1{0.0}, d2{0.0};
+    int exponent = 0;
+  };
   // Speed in the segment-local parameter, |dP/du| (= |dP/dt| h_k): integrating it over u gives
-  // arc length without the factor h_k. Holds the curve by reference; made per call.
+  // arc length without the factor h_k. Holds the derivative table by reference; made per call.
   struct Speed {
-    const PiecewiseCubic& curve;
+    const std::vector<ScaledDerivative>& derivatives;
     double operator()(std::size_t k, double u) const;
   };
-  Speed speed() const { return Speed{curve_}; }
+  Speed speed() const { return Speed{derivatives_}; }
 
   PiecewiseCubic curve_;
   double tolerance_;
+  std::vector<ScaledDerivative> derivatives_;
   SpeedIntegral integral_;
 };
 

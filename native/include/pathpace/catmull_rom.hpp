@@ -25,7 +25,9 @@ struct CatmullRomOptions {
   // Knot exponent when no times are given: 0 uniform, 0.5 centripetal, 1 chordal; not given:
   // kDefaultAlpha (0.5). Given together with times it throws.
   std::optional<double> alpha;
-  double tension = 0.0;  // Cardinal tension: tangents scaled by (1 - tension); 0 is Catmull-Rom
+  // Cardinal tension: tangents scaled by (1 - tension); 0 is Catmull-Rom; in [-1, 1]
+  // (kShapeParameterLimit, limits.hpp).
+  double tension = 0.0;
   bool closed = false;   // cyclic curve through all points and back to the first
 };
 

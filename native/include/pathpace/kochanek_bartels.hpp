@@ -34,7 +34,8 @@
 namespace pathpace {
 
 struct KochanekBartelsOptions {
-  // One value for every key, or one per point (N values).
+  // One value for every key, or one per point (N values); each in [-1, 1] (kShapeParameterLimit,
+  // limits.hpp: Kochanek & Bartels' domain; tension 1 gives zero tangents, beyond it they reverse).
   std::vector<double> tension{0.0};
   std::vector<double> continuity{0.0};
   std::vector<double> bias{0.0};

@@ -47,6 +47,14 @@ struct GaussLegendre10 {
 // so deeper subdivision (only ever reached at a cusp) is cut off there.
 inline constexpr int kMaxSubdivisionDepth = 48;
 
+// Most panels one segment may hold (over all its pieces, plus at most two per pending halving,
+// 2 kMaxSubdivisionDepth, when the cap is reached mid-recursion), so no input at all can make the
+// table larger than about kMaxPanelsPerSegment panels per segment: a smooth segment needs 2 - 16
+// panels at 1e-10, a cusp ~2 per halving down to the depth limit (~100). Once the cap is reached
+// every further panel of the segment is accepted as it stands; the estimates of panels accepted
+// short of the budget are summed in unsettled_error(), the bound actually achieved.
+inline constexpr std::size_t kMaxPanelsPerSegment = 1024;
+
 // What the owner asks of the table. Panel [a, b] of segment k (segment-local u) is accepted when
 //     |G[a,b] - (G[a,c] + G[c,b])| <= relative/2 * (local + estimate * (b - a) / S) + absolute * (b - a)
 // (G: the rule, local = G[a,c] + G[c,b], estimate: a first estimate of the total, S: segments):
@@ -58,6 +66,7 @@ struct SpeedIntegralOptions {
   double absolute = 0.0;
   int min_depth = 0;  // halvings before a panel may be accepted (0: a whole piece is tested)
   int max_depth = kMaxSubdivisionDepth;
+  std::size_t max_panels_per_segment = kMaxPanelsPerSegment;
   // The inverse stops once |I(t) - value| <= inverse_relative * total + inverse_absolute.
   double inverse_relative = 0.0;
   double inverse_absolute = 0.0;
@@ -145,6 +154,9 @@ class SpeedIntegral {
   double total() const { return cumulative_.back(); }
   // Number of accepted panels (at least two per piece): a diagnostic of the work done.
   std::size_t interval_count() const { return interval_segment_.size(); }
+  // Sum of |G[a,b] - (G[a,c] + G[c,b])| over the panels accepted at max_depth or at the panel cap
+  // without meeting their budget: 0 when every panel met it, else the achieved error estimate.
+  double unsettled_error() const { return unsettled_error_; }
 
   // I(t), t clamped to [t_0, t_S]; t must not be NaN (the owner checks, naming its quantity).
   template <class Speed>
@@ -184,6 +196,8 @@ class SpeedIntegral {
   std::vector<double> interval_end_u_;
   std::vector<double> interval_t_{0.0};  // size J + 1
   std::vector<double> cumulative_{0.0};  // size J + 1, cumulative_.back() = total
+  double unsettled_error_ = 0.0;
+  std::size_t segment_start_ = 0;  // first panel of the segment being subdivided
 };
 
 // ---- implementation ---------------------------------------------------------------------------
@@ -228,6 +242,7 @@ SpeedIntegral::SpeedIntegral(std::vector<double> knots, const Speed& speed, cons
   cumulative_.assign(1, 0.0);
   for (std::size_t k = 0; k < segments; ++k) {
     const std::vector<double>& edges = pieces[k];
+    segment_start_ = interval_segment_.size();
     for (std::size_t p = 0; p + 1 < edges.size(); ++p)
       subdivide(speed, k, edges[p], edges[p + 1], whole[k][p], 0, estimate);
   }
@@ -243,8 +258,12 @@ void SpeedIntegral::subdivide(const Speed& speed, std::size_t k, double a, doubl
   const double budget =
       0.5 * options_.relative * (local + estimate * (b - a) / static_cast<double>(knots_.size() - 1)) +
       options_.absolute * (b - a);
-  const bool settled = std::abs(whole - local) <= budget || depth >= options_.max_depth || !std::isfinite(local);
-  if (depth >= options_.min_depth && settled) {
+  const double error = std::abs(whole - local);
+  const bool met = error <= budget || !std::isfinite(local);
+  const bool capped = depth >= options_.max_depth ||
+                      interval_segment_.size() - segment_start_ + 2 > options_.max_panels_per_segment;
+  if (depth >= options_.min_depth && (met || capped)) {
+    if (!met) unsettled_error_ += error;
     append_interval(speed, k, a, c);
     append_interval(speed, k, c, b);
     return;
