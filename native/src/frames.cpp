@@ -308,7 +308,37 @@ std::vector<double> bank_angles(const std::vector<Vec3>& d1, const std::vector<V
   return angles;
 }
 
-std::vector<double> smooth_samples(const std::vector<double>& t, const std::vector<double>& values, double width) {
+namespace {
+
+// One pass of a box filter with share weights over [t_i - half, t_i + half], by prefix sums:
+//   out_i = sum_{|t_j - t_i| <= half} share_j v_j / sum_{|t_j - t_i| <= half} share_j,
+// the plain mean where every share in the window is zero. O(m) for any half-width.
+std::vector<double> box_pass(const std::vector<double>& t, const std::vector<double>& share,
+                             const std::vector<double>& values, double half, std::size_t& work) {
+  const std::size_t m = t.size();
+  std::vector<double> weighted(m + 1, 0.0), weights(m + 1, 0.0), plain(m + 1, 0.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    weighted[j + 1] = weighted[j] + share[j] * values[j];
+    weights[j + 1] = weights[j] + share[j];
+    plain[j + 1] = plain[j] + values[j];
+  }
+  std::vector<double> out(m);
+  std::size_t lo = 0, hi = 0;  // window [lo, hi)
+  for (std::size_t i = 0; i < m; ++i) {
+    while (t[lo] < t[i] - half) ++lo, ++work;
+    while (hi < m && t[hi] <= t[i] + half) ++hi, ++work;
+    ++work;
+    const double weight = weights[hi] - weights[lo];
+    out[i] =
+        weight > 0.0 ? (weighted[hi] - weighted[lo]) / weight : (plain[hi] - plain[lo]) / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> smooth_samples(const std::vector<double>& t, const std::vector<double>& values, double width,
+                                   std::size_t* work) {
   require_same_count(t.size(), values.size(), "parameters", "values");
   require_smoothing_width(width);
   const std::size_t m = t.size();
@@ -318,11 +348,33 @@ std::vector<double> smooth_samples(const std::vector<double>& t, const std::vect
       fail("smoothing needs non-decreasing parameters: parameters[", i, "] = ", t[i], " after parameters[", i - 1,
            "] = ", t[i - 1]);
   }
+  std::size_t counted = 0;
+  if (work) *work = 0;
   if (width == 0.0 || m < 2) return values;
   // Quadrature weight of each sample: half the span to its neighbours.
   std::vector<double> share(m);
   for (std::size_t j = 0; j < m; ++j) share[j] = 0.5 * (t[std::min(j + 1, m - 1)] - t[j == 0 ? 0 : j - 1]);
   const double half = 0.5 * width, sigma = width / 6.0;
+  // The exact Gaussian costs one kernel term per sample pair in a window; counted first in O(m).
+  std::size_t terms = 0;
+  {
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t i = 0; i < m && terms <= kSmoothingExactTerms; ++i) {
+      while (t[lo] < t[i] - half) ++lo;
+      while (hi < m && t[hi] <= t[i] + half) ++hi;
+      terms += hi - lo;
+      counted += 2;
+    }
+  }
+  if (terms > kSmoothingExactTerms) {
+    // Wider windows: three box passes of half-width sigma (Wells 1986): each has variance
+    // sigma^2 / 3, so the cascade has the Gaussian's variance sigma^2 and the same support
+    // +-3 sigma = +-width/2 (a quadratic B-spline kernel). See kSmoothingExactTerms for the bound.
+    std::vector<double> smoothed = values;
+    for (int pass = 0; pass < 3; ++pass) smoothed = box_pass(t, share, smoothed, sigma, counted);
+    if (work) *work = counted;
+    return smoothed;
+  }
   std::vector<double> smoothed(m);
   std::size_t lo = 0, hi = 0;  // window [lo, hi) of samples within +-half of t[i]
   for (std::size_t i = 0; i < m; ++i) {
@@ -337,9 +389,11 @@ std::vector<double> smooth_samples(const std::vector<double>& t, const std::vect
       plain_sum += g * values[j];
       plain_weight += g;
     }
+    counted += hi - lo;
     // All shares zero (every sample in the window at one parameter): plain Gaussian weights.
     smoothed[i] = weight > 0.0 ? sum / weight : plain_sum / plain_weight;
   }
+  if (work) *work = counted;
   return smoothed;
 }
 
@@ -369,6 +423,12 @@ std::vector<Quat> frame_orientations(const FrameVectors& frames, const std::vect
   if (!q.empty() && q[0].w < 0.0) q[0] = -q[0];
   make_sign_continuous(q);
   return q;
+}
+
+int minimal_twist_steps(std::size_t segments, std::size_t samples, int requested) {
+  const std::size_t budget = std::max<std::size_t>(1, kMinimalTwistGridPoints / segments);
+  const std::size_t needed = (samples + segments - 1) / segments;
+  return static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(requested), std::max(budget, needed)));
 }
 
 namespace {
@@ -437,7 +497,8 @@ std::vector<Quat> frames_from_samples(const PiecewiseCubic& curve, const std::ve
                                       const PathFrameOptions& options) {
   FrameVectors frames;
   if (options.mode == FrameMode::MinimalTwist)
-    frames = minimal_twist_at(curve, u, options.world_up, options.minimal_twist_steps);
+    frames = minimal_twist_at(curve, u, options.world_up,
+                              minimal_twist_steps(curve.segment_count(), u.size(), options.minimal_twist_steps));
   else  // positions are read by minimal_twist only; d1 stands in for them
     frames = path_frame_vectors(options.mode, d1, d1, d2, options.world_up, false);
   std::vector<double> roll = bank_angles(d1, d2, speeds, options.world_up, options.bank, options.max_bank);

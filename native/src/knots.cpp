@@ -16,6 +16,8 @@ std::vector<double> knots_from_alpha(const std::vector<Point>& points, double al
   for (std::size_t i = 0; i < intervals; ++i) {
     const std::size_t j = (i + 1) % n;
     const double chord = scaled_length(points[j] - points[i]);  // no underflow at 1e-160, no overflow at 1e160
+    if (alpha > 0.0 && !std::isfinite(chord))
+      fail("points[", i, "] and points[", j, "] are too far apart for double precision (their difference overflows)");
     if (alpha > 0.0 && chord == 0.0)
       fail("points[", i, "] and points[", j, "] are equal; with alpha = ", alpha,
            " repeated consecutive points give a zero-length knot interval (remove the repeat or use alpha = 0)");

@@ -146,8 +146,8 @@ Quat checked_unit_quaternion(const Quat& q, std::size_t index, const char* name)
   // and every value of the spline NaN) nor underflows.
   const int exponent = scale_exponent(q);
   const Quat scaled = scaled_by_power_of_two(q, -exponent);
-  const double scaled_norm = std::sqrt(scaled.w * scaled.w + scaled.x * scaled.x + scaled.y * scaled.y +
-                                       scaled.z * scaled.z);
+  const double scaled_norm =
+      std::sqrt(scaled.w * scaled.w + scaled.x * scaled.x + scaled.y * scaled.y + scaled.z * scaled.z);
   const double norm = std::ldexp(scaled_norm, exponent);
   if (!(norm >= kMinQuaternionNorm))
     fail(name, "[", index, "] = (", q.w, ", ", q.x, ", ", q.y, ", ", q.z, ") has norm ", norm,

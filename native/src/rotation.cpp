@@ -122,18 +122,23 @@ RotationSpline::RotationSpline(const std::vector<Quat>& keys, const std::optiona
         break;
     }
   }
+}
 
+const SpeedIntegral& RotationSpline::angle_table() const {
   // Angle table: the shared speed integral over |omega| per unit u (|omega| h_k), refined until
   // a panel's estimates agree to kAngleTolerance prorated by its width in u (so at most about
   // kAngleTolerance per segment), always split once so a coincidental agreement on a whole
   // segment cannot hide structure.
-  SpeedIntegralOptions angle_options;
-  angle_options.absolute = kAngleTolerance;
-  angle_options.min_depth = 1;
-  angle_options.max_depth = kMaxAngleDepth;
-  angle_options.inverse_relative = kAngleSolveTolerance;
-  angle_options.inverse_absolute = kAngleSolveTolerance;
-  angle_table_ = SpeedIntegral(knots_, AngleSpeed{this}, angle_options);
+  std::call_once(angle_table_->built, [this] {
+    SpeedIntegralOptions angle_options;
+    angle_options.absolute = kAngleTolerance;
+    angle_options.min_depth = 1;
+    angle_options.max_depth = kMaxAngleDepth;
+    angle_options.inverse_relative = kAngleSolveTolerance;
+    angle_options.inverse_absolute = kAngleSolveTolerance;
+    angle_table_->table = SpeedIntegral(knots_, AngleSpeed{this}, angle_options);
+  });
+  return angle_table_->table;
 }
 
 RotationSpline::Jet RotationSpline::segment_jet(std::size_t k, double u) const {
@@ -238,7 +243,7 @@ double RotationSpline::AngleSpeed::operator()(std::size_t k, double u) const {
 double RotationSpline::angle(double t, SpeedIntegralHint& hint) const {
   const Locus l = locate(t);
   const double inside = knots_[l.segment] + l.u * (knots_[l.segment + 1] - knots_[l.segment]);
-  return angle_table_.integral(inside, AngleSpeed{this}, hint) + static_cast<double>(l.periods) * total_angle();
+  return angle_table().integral(inside, AngleSpeed{this}, hint) + static_cast<double>(l.periods) * total_angle();
 }
 
 double RotationSpline::angle(double t) const {
@@ -249,12 +254,12 @@ double RotationSpline::angle(double t) const {
 double RotationSpline::parameter_at_angle(double a, SpeedIntegralHint& hint) const {
   if (std::isnan(a)) fail("angle must not be NaN");
   const double total = total_angle();
-  if (!closed()) return angle_table_.locate(std::min(std::max(a, 0.0), total), AngleSpeed{this}, hint).parameter;
+  if (!closed()) return angle_table().locate(std::min(std::max(a, 0.0), total), AngleSpeed{this}, hint).parameter;
   if (!std::isfinite(a)) fail("angle must be finite for a closed rotation spline, got ", a);
   if (total == 0.0) return t_begin();
   const double periods = std::floor(a / total);
   const double rest = std::min(std::max(a - periods * total, 0.0), total);
-  return angle_table_.locate(rest, AngleSpeed{this}, hint).parameter + periods * (t_end() - t_begin());
+  return angle_table().locate(rest, AngleSpeed{this}, hint).parameter + periods * (t_end() - t_begin());
 }
 
 double RotationSpline::parameter_at_angle(double a) const {

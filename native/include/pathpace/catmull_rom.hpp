@@ -28,7 +28,7 @@ struct CatmullRomOptions {
   // Cardinal tension: tangents scaled by (1 - tension); 0 is Catmull-Rom; in [-1, 1]
   // (kShapeParameterLimit, limits.hpp).
   double tension = 0.0;
-  bool closed = false;   // cyclic curve through all points and back to the first
+  bool closed = false;  // cyclic curve through all points and back to the first
 };
 
 // Natural end tangent at an open end: the tangent m_end that makes the second derivative zero

@@ -68,6 +68,20 @@ constexpr double kClosedSampleTolerance = 1e-9;
 // on tight random Catmull-Rom curves, 256 steps ~1e-8 (at ~256 curve evaluations per segment).
 inline constexpr int kMinimalTwistStepsPerSegment = 256;
 
+// Most grid points the minimal-twist transport may use for one path_frames call (~100 bytes and
+// two curve evaluations each: ~200 MB and ~0.5 s). Curves with more than
+// kMinimalTwistGridPoints / kMinimalTwistStepsPerSegment = 8192 segments get
+// max(1, kMinimalTwistGridPoints / segments) steps per segment instead of 256 (10^5 keys: 20, 10^6
+// keys: 2), but never fewer than the requested samples per segment (ceil(samples / segments)), so
+// the grid is never coarser than the request itself. 10^6 keys at 256 steps needed 5.7 GiB. Fewer
+// steps raise the O(h^4) transport error (~1e-8 rad at 256, ~1e-6 at 64 on tight random curves);
+// segments of a curve with that many keys are short and nearly straight, where it is far smaller.
+inline constexpr std::size_t kMinimalTwistGridPoints = std::size_t{1} << 21;
+
+// Steps per segment path_frames uses for a curve of `segments` segments sampled at `samples`
+// parameters when `requested` are asked for: see kMinimalTwistGridPoints.
+int minimal_twist_steps(std::size_t segments, std::size_t samples, int requested);
+
 enum class FrameMode { Tangent, MinimalTwist, Frenet };
 
 inline constexpr Named<FrameMode> kFrameModeNames[] = {
@@ -141,11 +155,22 @@ FrameVectors path_frame_vectors(FrameMode mode, const std::vector<Vec3>& positio
 std::vector<double> bank_angles(const std::vector<Vec3>& d1, const std::vector<Vec3>& d2,
                                 const std::vector<double>& speeds, const Vec3& world_up, double bank, double max_bank);
 
+// Most kernel terms (sample pairs inside a window) the exact Gaussian of smooth_samples may cost:
+// ~0.1 s. Ordinary widths (a few frames over 10^5 frames: 10^6 terms) stay exact, bit for bit;
+// beyond it (bank_smoothing = 1e9 over 10^5 frames was 10^10 terms, 70 s) three running box filters
+// of matched variance replace it in O(m). For interior samples of even spacing the two kernels
+// (truncated Gaussian, quadratic B-spline, both on +-3 sigma) differ by 0.052 in L1 norm, so the
+// smoothed values differ by at most 0.026 (max - min of the values in the window).
+inline constexpr std::size_t kSmoothingExactTerms = std::size_t{1} << 24;
+
 // Centered Gaussian smoothing of samples over parameters t (non-decreasing): the window spans
 // `width` (+-width/2 around each sample) with standard deviation width/6, each neighbour weighted
 // by its share of the parameter axis ((t_{j+1} - t_{j-1}) / 2) so uneven sampling does not bias
 // the mean; renormalized where the window passes the ends. width 0 returns the values unchanged.
-std::vector<double> smooth_samples(const std::vector<double>& t, const std::vector<double>& values, double width);
+// Linear in the sample count for any width (kSmoothingExactTerms). `work`, if given, receives the
+// operations done (kernel terms, or box-window moves and samples): a cost measure for tests.
+std::vector<double> smooth_samples(const std::vector<double>& t, const std::vector<double>& values, double width,
+                                   std::size_t* work = nullptr);
 
 // Quaternions (w, x, y, z) rotating the local `forward_axis` onto frames.forward and `up_axis`
 // onto frames.up, then rolled by -roll[i] about forward (so positive roll leans the up axis to

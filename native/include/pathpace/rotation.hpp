@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -114,7 +116,7 @@ class RotationSpline {
   // (SpeedIntegral over |omega|, shared with ArcLength; the hinted forms continue from the
   // previous query, so sorted bulk queries search in O(1).)
   double angle(double t, SpeedIntegralHint& hint) const;
-  double total_angle() const { return angle_table_.total(); }
+  double total_angle() const { return angle_table().total(); }
   // A parameter t with angle(t) = a. Open splines clamp a to [0, total_angle()]; closed ones
   // continue periodically. Where the rotation pauses (angle constant over a stretch) the start of
   // the stretch is returned; the orientation is the same over the whole stretch.
@@ -150,7 +152,17 @@ class RotationSpline {
   std::vector<Segment> segments_;
   double seam_sign_ = 1.0;  // closed: +1 if the loop ends at q_0, -1 if at -q_0
 
-  SpeedIntegral angle_table_;  // accumulated angle over the domain
+  // The accumulated-angle table, built on the first angle query: it costs ~250 us per segment of
+  // large random rotations (~20 panels of 20 De Casteljau evaluations), which evaluation alone
+  // never needs (a 10^6-key spline took ~130 s to construct with it built eagerly). Shared by
+  // copies (it depends only on the keys, times and options, which copies share); std::call_once
+  // makes the first build safe when bulk queries run without the GIL.
+  struct LazyAngleTable {
+    std::once_flag built;
+    SpeedIntegral table;
+  };
+  const SpeedIntegral& angle_table() const;
+  std::shared_ptr<LazyAngleTable> angle_table_ = std::make_shared<LazyAngleTable>();
 };
 
 }  // namespace pathpace

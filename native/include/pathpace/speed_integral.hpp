@@ -260,8 +260,8 @@ void SpeedIntegral::subdivide(const Speed& speed, std::size_t k, double a, doubl
       options_.absolute * (b - a);
   const double error = std::abs(whole - local);
   const bool met = error <= budget || !std::isfinite(local);
-  const bool capped = depth >= options_.max_depth ||
-                      interval_segment_.size() - segment_start_ + 2 > options_.max_panels_per_segment;
+  const bool capped =
+      depth >= options_.max_depth || interval_segment_.size() - segment_start_ + 2 > options_.max_panels_per_segment;
   if (depth >= options_.min_depth && (met || capped)) {
     if (!met) unsettled_error_ += error;
     append_interval(speed, k, a, c);
