@@ -47,10 +47,54 @@ def _describe(fcurve):
     return f"{fcurve.data_path}[{fcurve.array_index}]"
 
 
+def _checked_list(items, name, what, accept):
+    """``items`` as a list, each entry passed through ``accept`` (which returns the datablock or
+    None); TypeError naming the first entry that is not ``what``."""
+    if isinstance(items, (str, bytes)) or not hasattr(items, "__iter__"):
+        raise TypeError(f"{name} must be a list of {what}, got {type(items).__name__} {items!r}")
+    result = []
+    for index, item in enumerate(items):
+        accepted = accept(item)
+        if accepted is None:
+            raise TypeError(f"{name}[{index}] must be {what}, got {type(item).__name__} {item!r}")
+        result.append(accepted)
+    return result
+
+
+def _object(item):
+    """An Object, or the Object a name names (ValueError when none has it); None for anything else."""
+    if isinstance(item, bpy.types.Object):
+        return item
+    if isinstance(item, str):
+        found = bpy.data.objects.get(item)
+        if found is None:
+            raise ValueError(f"no object named {item!r}")
+        return found
+    return None
+
+
+def _objects(items):
+    return _checked_list(items, "objects", "Objects or object names", _object)
+
+
+def _fcurves(items):
+    return _checked_list(
+        items,
+        "fcurves",
+        "F-curves (bpy.types.FCurve)",
+        lambda item: item if isinstance(item, bpy.types.FCurve) else None,
+    )
+
+
+def _check_progress(progress):
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress must be a callable taking a fraction, got {type(progress).__name__} {progress!r}")
+
+
 def selected_fcurves(objects):
     """Selected (``fcurve.select``) F-curves of the objects' actions."""
     result = []
-    for obj in objects:
+    for obj in _objects(objects):
         result.extend(fc for fc in compat.action_fcurves(obj) if fc.select)
     return result
 
@@ -95,14 +139,21 @@ def interpolate_fcurves(
 
 def interpolate(fcurves, options):
     """:func:`interpolate_fcurves` with an :class:`~pathpace.core.options.InterpolateOptions`."""
+    if not isinstance(options, InterpolateOptions):
+        raise TypeError(f"options must be an InterpolateOptions, got {type(options).__name__}")
+    fcurves = _fcurves(fcurves)
     summary = InterpolationSummary()
     planned = []
     for fcurve in fcurves:
-        if fcurve.lock or fcurve.hide:
-            summary.warnings.append(f"{_describe(fcurve)}: {'locked' if fcurve.lock else 'hidden'}, skipped")
+        linked = compat.not_editable_reason(fcurve.id_data)
+        if linked is not None or fcurve.lock or fcurve.hide:
+            why = "locked" if fcurve.lock else "hidden" if linked is None else f"its action is {linked}"
+            summary.warnings.append(f"{_describe(fcurve)}: {why}, skipped")
             continue
         try:
-            plan = keyframes.plan_interpolation(sources.read_keys(fcurve), options)
+            plan = keyframes.plan_interpolation(
+                sources.read_keys(fcurve), options, key_merge_distance=compat.KEY_MERGE_DISTANCE
+            )
         except ValueError as error:
             raise ValueError(f"{_describe(fcurve)}, {error}") from None
         if plan is None:
@@ -121,8 +172,11 @@ def interpolate(fcurves, options):
 
 def _bake_options(arguments):
     """The BakeOptions of a call's keyword arguments (its ``locals()``; a test keeps the
-    signatures and the dataclass in step)."""
-    return BakeOptions(**{name: arguments[name] for name in BakeOptions.names()})
+    signatures and the dataclass in step). ``curve`` may be the curve object itself."""
+    values = {name: arguments[name] for name in BakeOptions.names()}
+    if isinstance(values["curve"], bpy.types.Object):
+        values["curve"] = values["curve"].name
+    return BakeOptions(**values)
 
 
 def bake_path(
@@ -189,7 +243,10 @@ def bake_path(
     Every check and computation happens before anything is written: a ValueError (bad option,
     missing keys, locked F-curve, ...) leaves every datablock as it was.
     """
-    return bake([obj], _bake_options(locals()), progress=progress)[0]
+    target = _object(obj)
+    if target is None:
+        raise TypeError(f"obj must be an Object or an object's name, got {type(obj).__name__} {obj!r}")
+    return bake([target], _bake_options(locals()), progress=progress)[0]
 
 
 def bake_paths(
@@ -244,9 +301,10 @@ def _check_no_ancestors(objects):
             ancestor = ancestor.parent
 
 
-def _naming(obj, objects, error):
-    """With several objects, an error says which one it is about."""
-    return ValueError(f"{obj.name}: {error}" if len(objects) > 1 else str(error))
+def _naming(obj, error):
+    """An error names the object it is about (unless its message does already)."""
+    message = str(error)
+    return ValueError(message if f"'{obj.name}'" in message else f"'{obj.name}': {message}")
 
 
 def plan_bakes(objects, options, *, progress=None):
@@ -257,7 +315,8 @@ def plan_bakes(objects, options, *, progress=None):
     """
     if not isinstance(options, BakeOptions):
         raise TypeError(f"options must be a BakeOptions, got {type(options).__name__}")
-    objects = list(objects)
+    objects = _objects(objects)
+    _check_progress(progress)
     context = bpy.context
     scene = context.scene
     context.view_layer.update()  # matrices of objects moved since the last update
@@ -274,7 +333,7 @@ def plan_bakes(objects, options, *, progress=None):
     for n, obj in enumerate(objects):
         try:
             path = sources.bake_source(obj, options, scene)
-            frames = planning.bake_frames(path, options)
+            frames = planning.bake_frames(path, options, key_merge_distance=compat.KEY_MERGE_DISTANCE)
             timing_values = (
                 sources.property_values(obj, options.timing_property, frames) if options.timing == "CURVE" else None
             )
@@ -290,7 +349,7 @@ def plan_bakes(objects, options, *, progress=None):
             sources.check_writable(obj, options)
             motions.append((obj, motion, sources.bake_warnings(obj, options)))
         except ValueError as error:
-            raise _naming(obj, objects, error) from None
+            raise _naming(obj, error) from None
     plans = []
     for n, (obj, motion, warnings) in enumerate(motions):
         try:
@@ -299,15 +358,17 @@ def plan_bakes(objects, options, *, progress=None):
                 if motion.world_space
                 else None
             )
-            plans.append(planning.plan_channels(motion, sources.object_state(obj), options, parents, warnings))
+            plan = planning.plan_channels(motion, sources.object_state(obj), options, parents, warnings)
+            plan.new_action = plan.new_action or sources.needs_local_action(obj)
+            plans.append(plan)
         except ValueError as error:
-            raise _naming(obj, objects, error) from None
+            raise _naming(obj, error) from None
     return plans
 
 
 def bake(objects, options, *, progress=None):
     """:func:`bake_paths` with a :class:`~pathpace.core.options.BakeOptions`."""
-    objects = list(objects)
+    objects = _objects(objects)
     plans = plan_bakes(objects, options, progress=progress)
     summaries = [write.write_bake(obj, plan) for obj, plan in zip(objects, plans, strict=True)]
     if progress is not None:
