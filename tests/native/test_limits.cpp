@@ -99,7 +99,9 @@ TEST(Limits, ShapeParametersOutsideTheirRangeAreRefusedWithTheValue) {
   RotationSplineOptions rot;
   rot.method = RotationMethod::KochanekBartels;
   rot.continuity = -1e30;
-  EXPECT_EQ(error_of([&] { RotationSpline({Quat(1, 0, 0, 0), Quat(0, 1, 0, 0)}, std::nullopt, rot); }),
+  EXPECT_EQ(error_of([&] {
+              RotationSpline({Quat(1, 0, 0, 0), Quat(0, 1, 0, 0)}, std::nullopt, rot);
+            }),
             "continuity must be in [-1, 1], got -1e+30");
 }
 
