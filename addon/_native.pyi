@@ -413,9 +413,9 @@ def uniform_bspline(control_points: typing.Annotated[numpy.typing.ArrayLike, num
     """
     Uniform cubic B-spline (approximating, C2) of control points (N, D) or (N,): N - 3 segments over knots 0..N-3 (N >= 4), or closed: N segments over 0..N (N >= 3).
     """
-def world_to_parent_space(positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], parent_matrices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
+def world_to_parent_space(positions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], quaternions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], parent_matrices: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], mirror_axis: typing.SupportsInt | typing.SupportsIndex = 0) -> tuple[numpy.typing.NDArray[numpy.float64], numpy.typing.NDArray[numpy.float64]]:
     """
-    World positions (M, 3) and rotations (M, 4) (w, x, y, z) into parent space, parent_matrices (4, 4) or (M, 4, 4) row-major (world = parent @ basis): returns (positions (M, 3), quaternions (M, 4)), the rotations the nearest proper ones (scale removed; a mirror handled as quaternion.hpp documents), sign-continuous.
+    World positions (M, 3) and rotations (M, 4) (w, x, y, z) into parent space, parent_matrices (4, 4) or (M, 4, 4) row-major (world = parent @ basis): returns (positions (M, 3), quaternions (M, 4)), the rotations the nearest proper ones (scale removed; under a mirroring parent the local axis mirror_axis, 0 X / 1 Y / 2 Z, takes the reflection), sign-continuous.
     """
 DEFAULT_ARC_LENGTH_TOLERANCE: float = 1e-10
 option_names: dict = {'ease_shape': ('sine', 'parabolic', 'cubic', 'quintic'), 'extrapolation': ('clamp', 'linear', 'cyclic'), 'monotone_method': ('steffen', 'pchip'), 'end_condition': ('natural', 'clamped', 'not_a_knot'), 'rotation_method': ('slerp', 'squad', 'catmull_rom', 'kochanek_bartels'), 'frame_mode': ('tangent', 'minimal_twist', 'frenet'), 'axis': ('X', '-X', 'Y', '-Y', 'Z', '-Z')}

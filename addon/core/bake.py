@@ -404,7 +404,9 @@ def plan_channels(motion, state, options, parent_matrices=None, warnings=()):
     if motion.world_space:
         parent = np.eye(4) if parent_matrices is None else np.asarray(parent_matrices, dtype=np.float64)
         world = rotations_ if rotations_ is not None else np.tile([1.0, 0.0, 0.0, 0.0], (len(motion.frames), 1))
-        positions, local = transforms.world_to_parent_space(positions, world, parent)
+        # Under a mirroring parent the reflection goes onto the axis that is neither forward nor up.
+        side = ({"X", "Y", "Z"} - {options.forward_axis[-1], options.up_axis[-1]}).pop()
+        positions, local = transforms.world_to_parent_space(positions, world, parent, mirror_axis=side)
         # world_to_parent_space gives the basis, which holds location + delta_location.
         positions = positions - np.asarray(state.delta_location, dtype=np.float64)
         if rotations_ is not None:

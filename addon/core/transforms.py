@@ -71,17 +71,22 @@ def axis_angle_to_quaternions(axis_angle):
     return _native.axis_angle_to_quaternions(_rows(axis_angle, (4,)))
 
 
-def world_to_parent_space(positions, quaternions, parent_matrices):
+_MIRROR_AXES = {"X": 0, "Y": 1, "Z": 2}
+
+
+def world_to_parent_space(positions, quaternions, parent_matrices, *, mirror_axis="X"):
     """World positions (M, 3) and rotations (M, 4) into the space an object's basis lives in.
 
     ``parent_matrices`` (M, 4, 4) or (4, 4): parent.matrix_world @ matrix_parent_inverse per
     sample (world = parent_matrices @ basis). Positions are exact for any affine parent. Rotations
     are the proper rotation nearest to ``inverse(parent) @ R(q)``, so a scaled parent yields a pure
-    rotation; a mirroring parent (negative determinant) cannot be matched by a rotation, and the
-    mirror is put on the local direction the parent stretches most, or, for a uniformly scaled
-    mirror, on the local X axis (local Y and Z stay as close to the world pose as possible). The
-    result is sign-continuous. Returns (positions (M, 3), quaternions (M, 4)).
+    rotation. A mirroring parent (negative determinant) cannot be matched by a rotation: the
+    reflection goes onto the local axis ``mirror_axis`` ("X", "Y" or "Z"), and under a uniformly
+    scaled mirror the other two local axes land exactly on the world pose's. The result is
+    continuous and sign-continuous. Returns (positions (M, 3), quaternions (M, 4)).
     """
+    if mirror_axis not in _MIRROR_AXES:
+        raise ValueError(f"mirror_axis must be 'X', 'Y' or 'Z', got {mirror_axis!r}")
     return _native.world_to_parent_space(
-        _rows(positions, (3,)), _rows(quaternions, (4,)), _float_array(parent_matrices)
+        _rows(positions, (3,)), _rows(quaternions, (4,)), _float_array(parent_matrices), _MIRROR_AXES[mirror_axis]
     )

@@ -254,20 +254,22 @@ void bind_rotation(py::module_& m) {
 
   m.def(
       "world_to_parent_space",
-      [](const DoubleArray& positions, const DoubleArray& quaternions, const DoubleArray& parent_matrices) {
+      [](const DoubleArray& positions, const DoubleArray& quaternions, const DoubleArray& parent_matrices,
+         int mirror_axis) {
         std::vector<Vec3> x = vecs_from_array(positions, "positions");
         std::vector<Quat> q = quats_from_array(quaternions, "quaternions");
         const std::vector<glm::dmat4> parents = matrices4_from_array(parent_matrices, "parent_matrices");
         {
           py::gil_scoped_release release;
-          world_to_parent_space(parents, x, q);
+          world_to_parent_space(parents, x, q, mirror_axis);
         }
         return py::make_tuple(array_from_vecs(x), array_from_quats(q));
       },
-      py::arg("positions"), py::arg("quaternions"), py::arg("parent_matrices"),
+      py::arg("positions"), py::arg("quaternions"), py::arg("parent_matrices"), py::arg("mirror_axis") = 0,
       "World positions (M, 3) and rotations (M, 4) (w, x, y, z) into parent space, parent_matrices (4, 4) or "
       "(M, 4, 4) row-major (world = parent @ basis): returns (positions (M, 3), quaternions (M, 4)), the rotations "
-      "the nearest proper ones (scale removed; a mirror handled as quaternion.hpp documents), sign-continuous.");
+      "the nearest proper ones (scale removed; under a mirroring parent the local axis mirror_axis, 0 X / 1 Y / 2 Z, "
+      "takes the reflection), sign-continuous.");
 
   py::class_<RotationSpline>(m, "RotationSpline", R"doc(
 Rotation spline through unit quaternions (w, x, y, z) at key times (float64).

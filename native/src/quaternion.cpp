@@ -235,13 +235,17 @@ Quat axis_angle_to_quaternion(double angle, const Vec3& axis) {
 }
 
 void world_to_parent_space(const std::vector<glm::dmat4>& parents, std::vector<Vec3>& positions,
-                           std::vector<Quat>& rotations) {
+                           std::vector<Quat>& rotations, int mirror_axis) {
+  if (mirror_axis < 0 || mirror_axis > 2) fail("mirror_axis must be 0 (X), 1 (Y) or 2 (Z), got ", mirror_axis);
+  glm::dmat3 flip(1.0);
+  flip[mirror_axis][mirror_axis] = -1.0;
   if (positions.size() != rotations.size())
     fail("positions and quaternions must have the same number of samples, got ", positions.size(), " and ",
          rotations.size());
   if (parents.size() != 1 && parents.size() != positions.size())
     fail("parent matrices must be one (4, 4) matrix or one per sample (", positions.size(), "), got ", parents.size());
   glm::dmat4 inverse(1.0);
+  bool mirrored = false;
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (i == 0 || parents.size() > 1) {
       const glm::dmat4& p = parents[parents.size() > 1 ? i : 0];
@@ -249,7 +253,9 @@ void world_to_parent_space(const std::vector<glm::dmat4>& parents, std::vector<V
         for (int r = 0; r < 4; ++r)
           if (!std::isfinite(p[c][r]))
             fail("parent matrix [", i, "] entry [", r, "][", c, "] must be finite, got ", p[c][r]);
-      if (glm::determinant(glm::dmat3(p)) == 0.0) fail("parent matrix [", i, "] is singular (a zero scale)");
+      const double determinant = glm::determinant(glm::dmat3(p));
+      if (determinant == 0.0) fail("parent matrix [", i, "] is singular (a zero scale)");
+      mirrored = determinant < 0.0;
       inverse = glm::inverse(p);
     }
     // Checked before the transform: inf * 0 in the product would reach the builders as NaN
@@ -258,7 +264,8 @@ void world_to_parent_space(const std::vector<glm::dmat4>& parents, std::vector<V
       if (!std::isfinite(positions[i][d])) fail("positions[", i, "][", d, "] must be finite, got ", positions[i][d]);
     positions[i] = Vec3(inverse * glm::dvec4(positions[i], 1.0));
     const Quat q = checked_unit_quaternion(rotations[i], i, "quaternions");
-    rotations[i] = matrix_to_quaternion(nearest_rotation(glm::dmat3(inverse) * quaternion_to_matrix(q)));
+    const glm::dmat3 local = glm::dmat3(inverse) * quaternion_to_matrix(q);
+    rotations[i] = matrix_to_quaternion(nearest_rotation(mirrored ? local * flip : local));
   }
   make_sign_continuous(rotations);
 }

@@ -252,5 +252,50 @@ TEST(ParentSpace, PositionsExactRotationsNearestAndSignContinuous) {
   EXPECT_NE(error_of([&] { world_to_parent_space({glm::dmat4(0.0)}, x, r); }).find("singular"), std::string::npos);
 }
 
+// Issue 15, row 3: a mirroring parent as Blender stores it (float32 noise breaks every tie between
+// singular values) must not flip the child's axes from sample to sample: the reflection goes onto
+// the requested local axis, the other two land on the world pose's for a uniform mirror, and the
+// local rotation is continuous for any mirror.
+TEST(WorldToParentSpace, MirrorGoesOntoTheRequestedAxisWhateverTheNoise) {
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> noise(-1e-7, 1e-7);
+  for (const Vec3 scale : {Vec3(-1, 1, 1), Vec3(1, 1, -1), Vec3(-1, -1, -1), Vec3(2, -3, 0.5)}) {
+    const bool uniform = std::abs(scale.x) == std::abs(scale.y) && std::abs(scale.y) == std::abs(scale.z);
+    glm::dmat3 p3 =
+        rodrigues(glm::normalize(Vec3(0.3, -0.2, 0.9)), 1.1) * glm::dmat3(scale.x, 0, 0, 0, scale.y, 0, 0, 0, scale.z);
+    for (int mirror_axis = 0; mirror_axis < 3; ++mirror_axis) {
+      std::vector<glm::dmat4> parents;
+      std::vector<Vec3> x;
+      std::vector<Quat> world;
+      for (int n = 0; n < 200; ++n) {  // a smooth turn, the parent matrix noisy per sample
+        glm::dmat3 noisy = p3;
+        for (int c = 0; c < 3; ++c)
+          for (int r = 0; r < 3; ++r) noisy[c][r] += noise(rng);
+        parents.push_back(glm::dmat4(noisy));
+        x.push_back(Vec3(0.0));
+        world.push_back(axis_angle(glm::normalize(Vec3(0.2, 0.1, 1.0)), 0.01 * n));
+      }
+      std::vector<Quat> local = world;
+      world_to_parent_space(parents, x, local, mirror_axis);
+      for (std::size_t i = 0; i < local.size(); ++i) {
+        if (i > 0) EXPECT_LT(rotation_angle_between(local[i - 1], local[i]), 0.02) << "sample " << i;
+        if (!uniform) continue;
+        const glm::dmat3 shown = glm::dmat3(parents[i]) * quaternion_to_matrix(local[i]);
+        const glm::dmat3 target = quaternion_to_matrix(world[i]);
+        for (int axis = 0; axis < 3; ++axis) {
+          const double sign = axis == mirror_axis ? -1.0 : 1.0;
+          EXPECT_LT(glm::length(glm::normalize(shown[axis]) - sign * target[axis]), 1e-6) << "axis " << axis;
+        }
+      }
+    }
+  }
+  std::vector<Vec3> x{Vec3(0.0)};
+  std::vector<Quat> r{Quat(1, 0, 0, 0)};
+  EXPECT_NE(error_of([&] {
+              world_to_parent_space({glm::dmat4(1.0)}, x, r, 3);
+            }).find("mirror_axis must be 0 (X), 1 (Y) or 2 (Z), got 3"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace pathpace

@@ -140,8 +140,16 @@ Quat axis_angle_to_quaternion(double angle, const Vec3& axis);
 // matrix_parent_inverse at sample i (world = parents[i] basis; one matrix for all samples when
 // parents has one entry). positions become P^-1 x exactly for any affine parent; rotations
 // become nearest_rotation(P3^-1 R(q)) (P3 the 3x3 part), so a scaled parent yields a pure
-// rotation and a mirroring one the documented rotation above; the results are sign-continuous.
+// rotation; the results are sign-continuous.
+//
+// A mirroring parent (det P3 < 0) cannot be matched by any rotation: the world pose of the child
+// is P3 R, a reflection. The reflection is put on the child's local axis `mirror_axis` (0 X,
+// 1 Y, 2 Z): R = nearest_rotation(P3^-1 R(q) F), F = I - 2 e e^T flipping that axis, whose
+// determinant is positive. For a uniformly scaled mirror P3^-1 R(q) F is a scaled rotation, so
+// the child's other two axes land exactly on the world pose's (a bake passes the axis that is
+// neither forward nor up); for any mirror the result is continuous in P and q, unlike a choice
+// by singular values, which float32 noise in Blender's matrices makes arbitrary (issue 15, row 3).
 void world_to_parent_space(const std::vector<glm::dmat4>& parents, std::vector<Vec3>& positions,
-                           std::vector<Quat>& rotations);
+                           std::vector<Quat>& rotations, int mirror_axis = 0);
 
 }  // namespace pathpace
