@@ -1,32 +1,23 @@
 """Sub-frame steps (Blender 4.x / 5.x merge keys closer than 0.01 frame), huge counts and costs:
 a limit is refused up front, quickly, saying what the limit is; a bake reports what it wrote."""
 
-import time
-
 import numpy as np
 import pytest
 from conftest import assert_refused, baked_fcurves, empty, key_array, key_channel, keyed_path
 
 from pathpace import api
 
-# A refusal of an oversized job is a check, not a computation: it returns within this budget.
-REFUSAL_SECONDS = 3.0
 
-
-def quick(call, seconds=REFUSAL_SECONDS):
-    """Runs ``call`` with a progress callback that stops it once ``seconds`` have passed, so a
-    bake that would freeze the interface fails this test instead of stalling the suite."""
-    started = time.perf_counter()
-
-    def progress(fraction):
-        if time.perf_counter() - started > seconds:
-            raise TimeoutError(f"still running after {seconds} s (at {100 * fraction:.0f} %)")
-
-    try:
-        return call(progress)
-    finally:
-        elapsed = time.perf_counter() - started
-        assert elapsed < seconds + 1.0, f"took {elapsed:.1f} s"
+def quick(call):
+    """Runs ``call`` with a progress callback and checks that long work shows its progress: reported,
+    never going back, ending at 1. (No wall-clock assertion: the cost of each native stage is
+    counted by tests/native/test_limits.cpp; the conftest watchdog ends a run that hangs.)"""
+    fractions = []
+    result = call(fractions.append)
+    assert fractions, "no progress was reported"
+    assert all(b >= a - 1e-12 for a, b in zip(fractions[:-1], fractions[1:], strict=True)), "progress went back"
+    assert fractions[-1] == pytest.approx(1.0)
+    return result
 
 
 @pytest.mark.parametrize("step", [0.001, 0.005, 0.01, 0.02, 0.1])
@@ -95,19 +86,17 @@ def test_million_keys_with_minimal_twist_are_refused_or_bounded(scene):
     key_channel(obj, "location", 1, [1.0, float(count)], [0.0, 5.0])
     key_channel(obj, "location", 2, [1.0, float(count)], [0.0, 1.0])
     try:
-        quick(lambda p: api.bake_path(obj, orientation="MINIMAL_TWIST", step=100.0, progress=p), seconds=10.0)
+        quick(lambda p: api.bake_path(obj, orientation="MINIMAL_TWIST", step=100.0, progress=p))
     except ValueError as error:
         assert "Swarm" in str(error) and any(n >= 1e4 for n in _numbers(str(error))), str(error)
 
 
 def test_bank_smoothing_over_many_frames_is_refused_or_linear(scene):
     """Row 7: bank_smoothing=1e9 over 10^5 frames froze the UI for 70 s (quadratic: 100 s here).
-    Over 2 x 10^4 frames a linear smoothing takes milliseconds, the quadratic one about 4 s."""
+    The smoothing's work is counted natively (test_limits.cpp); here the bake completes, finite."""
     obj = keyed_path("Rocket", frames=[1.0, 6000.0, 12000.0, 20000.0])
     try:
-        quick(
-            lambda p: api.bake_path(obj, orientation="TANGENT", bank=1.0, bank_smoothing=1e9, progress=p), seconds=2.0
-        )
+        quick(lambda p: api.bake_path(obj, orientation="TANGENT", bank=1.0, bank_smoothing=1e9, progress=p))
     except ValueError as error:
         assert "bank_smoothing" in str(error), str(error)
 

@@ -117,11 +117,14 @@ def test_mirrored_parent_gives_continuous_orientation_on_the_curve(scene, scale,
             assert along.min() > 0.9999, (
                 f"{name} axis off the unparented bake's by {np.degrees(np.arccos(along.min())):.1f} deg"
             )
+    # A parent that scales unevenly turns world directions up to its condition number faster than
+    # the local ones (6 for (2, -3, 0.5)); a flip (the row's bug) is 180 degrees at once.
+    amplification = max(abs(s) for s in scale) / min(abs(s) for s in scale)
     for column, name in ((0, "X"), (1, "Y"), (2, "Z")):
         steps = angles_between(axes[1:, :, column], axes[:-1, :, column])
         reference_steps = angles_between(reference_axes[1:, :, column], reference_axes[:-1, :, column])
-        worst = int(np.argmax(steps - reference_steps))
-        assert steps[worst] < reference_steps[worst] + 0.05, (
+        worst = int(np.argmax(steps - amplification * reference_steps))
+        assert steps[worst] < amplification * reference_steps[worst] + 0.05, (
             f"world {name} axis turns {np.degrees(steps[worst]):.1f} degrees from frame "
             f"{summary.frames[worst]:g} to {summary.frames[worst + 1]:g}; without the parent "
             f"{np.degrees(reference_steps[worst]):.1f}"
