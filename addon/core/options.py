@@ -84,7 +84,7 @@ def check_number(name, value, *, integer=False):
     if integer and not (isinstance(value, int) or (math.isfinite(value) and value == int(value))):
         raise ValueError(f"{name} must be {kind}, got {value!r}")
     if not (math.isfinite(value) and low <= value <= high):
-        raise ValueError(f"{name} must lie in [{low:g}, {high:g}], got {value!r}")
+        raise ValueError(f"{name} must be in [{low:g}, {high:g}], got {value!r}")
 
 
 def _check_choices(options, tables):

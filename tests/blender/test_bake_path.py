@@ -327,7 +327,7 @@ def test_bad_input_reports_and_changes_nothing(scene):
         (dict(timing="CURVE", timing_property="speed"), "custom property 'speed'"),
         (dict(orientation="KEYS"), "rotation keys"),
         (dict(interpolation="B_SPLINE", timing="KEEP"), "B_SPLINE approximates"),
-        (dict(step=0), "step must lie in"),
+        (dict(step=0), "step must be in"),
         (dict(forward_axis="Z", up_axis="-Z"), "different axes"),
     ]
     for options, message in cases:

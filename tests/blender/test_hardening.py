@@ -246,9 +246,9 @@ def test_the_curve_may_be_given_as_the_object(scene):
 @pytest.mark.parametrize(
     "options, message",
     [
-        (dict(frame_start=-1.7e308, frame_end=1.7e308), r"frame_start must lie in \[-1.04857e\+06, 1.04857e\+06\]"),
+        (dict(frame_start=-1.7e308, frame_end=1.7e308), r"frame_start must be in \[-1.04857e\+06, 1.04857e\+06\]"),
         (dict(spline_index=math.nan), "spline_index must be an integer, got nan"),
-        (dict(tension=1e308), r"tension must lie in \[-1, 1\], got 1e\+308"),
+        (dict(tension=1e308), r"tension must be in \[-1, 1\], got 1e\+308"),
     ],
 )
 def test_out_of_range_options_are_refused(scene, options, message):

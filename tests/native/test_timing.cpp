@@ -363,12 +363,12 @@ TEST(Timing, InconsistentInputSaysWhich) {
       [] {
         Timing::ease(22.0, 67.0, EaseOptions{70.0, std::nullopt, EaseShape::Sine});
       },
-      "accel_end must lie in [start, end] = [22, 67], got 70");
+      "accel_end must be in [start, end] = [22, 67], got 70");
   expect_error(
       [] {
         Timing::ease(22.0, 67.0, EaseOptions{std::nullopt, 10.0, EaseShape::Sine});
       },
-      "decel_start must lie in [start, end]");
+      "decel_start must be in [start, end]");
   expect_error([] { parse_ease_shape("linear"); }, "unknown ease shape 'linear'");
   expect_error(
       [] {

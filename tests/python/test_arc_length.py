@@ -240,3 +240,9 @@ STILL = [[1.0, 2.0], [1.0, 2.0], [1.0, 2.0]]  # uniform Catmull-Rom through one 
 def test_bad_input_raises(build, error, message):
     with pytest.raises(error, match=message):
         build()
+
+
+def test_sample_counts_beyond_the_limit_are_refused_up_front():
+    arc = ArcLength(CatmullRom(np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 0.0], [3.0, 0.0, 0.0]])))
+    with pytest.raises(ValueError, match="count 1000000000000 exceeds the limit of 10000000 samples"):
+        arc.sample_uniform(10**12)

@@ -42,9 +42,9 @@ def test_bake_options_name_the_bad_choice(name, value):
 def test_bake_options_refuse_conflicts_and_small_steps():
     with pytest.raises(ValueError, match="forward_axis -Y and up_axis Y must be different axes"):
         BakeOptions(forward_axis="-Y", up_axis="Y")
-    with pytest.raises(ValueError, match=r"step must lie in \[0.001, 2.09715e\+06\], got 0.0001"):
+    with pytest.raises(ValueError, match=r"step must be in \[0.001, 2.09715e\+06\], got 0.0001"):
         BakeOptions(step=1e-4)
-    with pytest.raises(ValueError, match="step must lie in"):
+    with pytest.raises(ValueError, match="step must be in"):
         BakeOptions(step=math.nan)
     with pytest.raises(ValueError, match="a curve object has none"):
         BakeOptions(source="CURVE", timing="KEEP")
@@ -210,11 +210,11 @@ def test_a_fraction_that_falls_is_refused_with_both_frames():
 @pytest.mark.parametrize(
     "name, value, error, message",
     [
-        ("tension", 1e308, ValueError, r"tension must lie in \[-1, 1\], got 1e\+308"),
-        ("bias", math.nan, ValueError, r"bias must lie in \[-1, 1\], got nan"),
-        ("alpha", -0.1, ValueError, r"alpha must lie in \[0, 1\]"),
-        ("frame_start", -1.7e308, ValueError, r"frame_start must lie in \[-1.04857e\+06, 1.04857e\+06\]"),
-        ("bank_smoothing", math.inf, ValueError, "bank_smoothing must lie in"),
+        ("tension", 1e308, ValueError, r"tension must be in \[-1, 1\], got 1e\+308"),
+        ("bias", math.nan, ValueError, r"bias must be in \[-1, 1\], got nan"),
+        ("alpha", -0.1, ValueError, r"alpha must be in \[0, 1\]"),
+        ("frame_start", -1.7e308, ValueError, r"frame_start must be in \[-1.04857e\+06, 1.04857e\+06\]"),
+        ("bank_smoothing", math.inf, ValueError, "bank_smoothing must be in"),
         ("step", "1", TypeError, "step must be a number, got str '1'"),
         ("spline_index", math.nan, ValueError, "spline_index must be an integer, got nan"),
         ("spline_index", 1.5, ValueError, "spline_index must be an integer, got 1.5"),
@@ -227,9 +227,9 @@ def test_every_numeric_option_has_a_finite_range(name, value, error, message):
 
 
 def test_interpolate_options_ranges():
-    with pytest.raises(ValueError, match=r"continuity must lie in \[-1, 1\], got 3e\+30"):
+    with pytest.raises(ValueError, match=r"continuity must be in \[-1, 1\], got 3e\+30"):
         InterpolateOptions(continuity=3e30)
-    with pytest.raises(ValueError, match="step must lie in"):
+    with pytest.raises(ValueError, match="step must be in"):
         InterpolateOptions(output="BAKE", step=math.inf)
 
 

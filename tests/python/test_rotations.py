@@ -372,3 +372,9 @@ def test_path_frames_shapes_and_errors():
         path_frames(curve, 1.0, bank=1.0, max_bank=-1.0)
     with pytest.raises(TypeError, match="MotionPath"):
         path_frames(object(), 1.0)
+
+
+def test_huge_key_quaternions_normalise_without_overflow():
+    spline = RotationSpline([[1e155, 0, 0, 0], [1, 0, 0, 0]])
+    np.testing.assert_allclose(spline.keys[0], [1.0, 0.0, 0.0, 0.0])
+    assert spline.total_angle == 0.0

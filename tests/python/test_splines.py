@@ -474,3 +474,30 @@ def test_bezier_point_is_scipys_bernstein_polynomial(degree):
             atol=SCIPY * 10**derivative,
             err_msg=f"derivative {derivative}",
         )
+
+
+@pytest.mark.parametrize(
+    "build_bad, message",
+    [
+        (lambda: KochanekBartels([0.0, 1.0, 2.0], tension=1e308), r"tension must be in \[-1, 1\], got 1e\+308"),
+        (
+            lambda: KochanekBartels([0.0, 1.0, 2.0], continuity=[0.0, 3e30, 0.0]),
+            r"continuity\[1\] must be in \[-1, 1\], got 2.99999",
+        ),
+        (lambda: CatmullRom([0.0, 1.0, 2.0], tension=2.0), r"tension must be in \[-1, 1\], got 2"),
+        (lambda: bezier_point(np.zeros((2000, 2)), 0.5), "at most 1025 control points .* got 2000"),
+    ],
+    ids=["tension_huge", "continuity_per_key", "cardinal_tension", "bezier_degree"],
+)
+def test_limits_are_refused_naming_the_value(build_bad, message):
+    with pytest.raises(ValueError, match=message):
+        build_bad()
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-158, 1.0, 1e150])
+def test_tiny_and_huge_curves_measure_like_unit_ones(scale):
+    from pathpace.core.arclength import ArcLength
+
+    points = np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 0.0], [3.0, 0.0, 0.0]])
+    unit = ArcLength(CatmullRom(points)).length
+    assert ArcLength(CatmullRom(points * scale)).length == pytest.approx(unit * scale, rel=1e-12)
