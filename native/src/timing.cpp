@@ -64,7 +64,7 @@ double ramp_distance(EaseShape shape) { return shape == EaseShape::Sine ? 2.0 / 
 
 void require_in_span(double frame, double start, double end, const char* name) {
   require_finite(frame, name);
-  if (frame < start || frame > end) fail(name, " must lie in [start, end] = [", start, ", ", end, "], got ", frame);
+  if (frame < start || frame > end) fail(name, " must be in [start, end] = [", start, ", ", end, "], got ", frame);
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ def test_ease_shapes_are_the_native_table():
     "build, message",
     [
         (lambda: Timing.constant(10, 10), r"end must come after start: start = 10, end = 10"),
-        (lambda: Timing.ease(22, 67, accel_end=70), r"accel_end must lie in \[start, end\] = \[22, 67\], got 70"),
+        (lambda: Timing.ease(22, 67, accel_end=70), r"accel_end must be in \[start, end\] = \[22, 67\], got 70"),
         (lambda: Timing.from_keys([0, 1, 2], [0, 0.6, 0.5]), r"fractions must not decrease .*fractions\[2\] = 0.5"),
         (lambda: Timing.from_keys([[0, 1]], [[0, 1]]), r"(frames|fractions) must have shape \(N,\), got \(1, 2\)"),
         (lambda: Timing.from_speed([0, 1, 2], [1, -0.5, 1]), r"speeds must be >= 0 .*speeds\[1\] = -0.5"),
