@@ -24,6 +24,24 @@ endif()
 option(PATHPACE_BUILD_TESTS "Build and register the tests" ON)
 option(PATHPACE_BUILD_PYTHON "Build the pybind11 module and the add-on package" ON)
 
+option(PATHPACE_SANITIZE "Instrument everything built with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PATHPACE_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+
+# Sanitizers (tools/test's build-sanitize/, with clang++-14): every report is fatal
+# (-fno-sanitize-recover), so a test or a fuzz run that triggers one fails. Set before any target
+# so the library, the tests and the fuzzers are all instrumented.
+if(PATHPACE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# Fuzzing: libFuzzer's coverage instrumentation on everything (the fuzz targets add
+# -fsanitize=fuzzer for libFuzzer's main); the sanitizer runtime provides the coverage hooks for
+# the other executables, so the GoogleTest binary of the same build still links.
+if(PATHPACE_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(glm REQUIRED)   # Debian's libglm-dev ships glmConfig.cmake
 
 # ---- native library (header-heavy; the .cpp files hold the non-template builders) ----------
@@ -75,6 +93,11 @@ if(PATHPACE_BUILD_PYTHON)
                      COMMAND ${CMAKE_COMMAND} -DADDON=${CMAKE_CURRENT_SOURCE_DIR}/addon -DPACKAGE=${PATHPACE_PACKAGE_DIR}
                              -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/prune_package.cmake)
   add_dependencies(_native pathpace_addon)
+endif()
+
+# ---- fuzz targets (libFuzzer; see fuzz/CMakeLists.txt and tools/fuzz) ------------------------
+if(PATHPACE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- tests -----------------------------------------------------------------------------------
