@@ -61,25 +61,51 @@ class FuzzInput {
     const std::uint8_t selector = byte() % 32;
     double value;
     switch (selector) {
-      case 0: value = std::numeric_limits<double>::quiet_NaN(); break;
-      case 1: value = std::numeric_limits<double>::infinity(); break;
-      case 2: value = -std::numeric_limits<double>::infinity(); break;
-      case 3: value = 0.0; break;
-      case 4: value = -0.0; break;
-      case 5: value = std::numeric_limits<double>::max(); break;
-      case 6: value = -std::numeric_limits<double>::max(); break;
-      case 7: value = std::numeric_limits<double>::denorm_min(); break;
-      case 8: value = 1e-300; break;
-      case 9: value = 1e300; break;
-      case 10: value = 1e155; break;
-      case 11: value = 1e-158; break;
+      case 0:
+        value = std::numeric_limits<double>::quiet_NaN();
+        break;
+      case 1:
+        value = std::numeric_limits<double>::infinity();
+        break;
+      case 2:
+        value = -std::numeric_limits<double>::infinity();
+        break;
+      case 3:
+        value = 0.0;
+        break;
+      case 4:
+        value = -0.0;
+        break;
+      case 5:
+        value = std::numeric_limits<double>::max();
+        break;
+      case 6:
+        value = -std::numeric_limits<double>::max();
+        break;
+      case 7:
+        value = std::numeric_limits<double>::denorm_min();
+        break;
+      case 8:
+        value = 1e-300;
+        break;
+      case 9:
+        value = 1e300;
+        break;
+      case 10:
+        value = 1e155;
+        break;
+      case 11:
+        value = 1e-158;
+        break;
       case 12: {
         std::uint64_t bits = 0;
         for (int i = 0; i < 8; ++i) bits = (bits << 8) | byte();
         std::memcpy(&value, &bits, sizeof value);
         break;
       }
-      case 13: value = previous_; break;
+      case 13:
+        value = previous_;
+        break;
       default: {
         const auto raw = static_cast<std::int16_t>((static_cast<std::uint16_t>(byte()) << 8) | byte());
         value = static_cast<double>(raw) / 64.0;
@@ -152,8 +178,10 @@ inline void trace(const char* label, const std::vector<double>& values) {
 }
 
 inline void trace(const char* label, const std::optional<std::vector<double>>& values) {
-  if (values) trace(label, *values);
-  else if (tracing()) std::fprintf(stderr, "  %s = none\n", label);
+  if (values)
+    trace(label, *values);
+  else if (tracing())
+    std::fprintf(stderr, "  %s = none\n", label);
 }
 
 inline void trace(const char* label, const std::vector<Point>& points, int dimension) {
@@ -176,6 +204,9 @@ inline void trace(const char* label, const std::vector<Point>& points, int dimen
 inline void check(bool condition, const char* what, double a = NAN, double b = NAN) {
   if (!condition) broken(what, a, b);
 }
+
+// Equal, or both NaN (the bulk forms must agree with the single ones bit for bit, NaN included).
+inline bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 inline bool ordinary(double x) { return std::isfinite(x) && std::fabs(x) <= kOrdinaryMagnitude; }
 

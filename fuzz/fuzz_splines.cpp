@@ -147,8 +147,8 @@ Built build(FuzzInput& in) {
       for (std::size_t j = 0; j < anchors; ++j) interpolated.push_back(controls[3 * j]);
       if (closed && !interpolated.empty()) interpolated.push_back(controls[0]);
       for (std::size_t j = 0; j < curve.segment_count(); ++j)
-        hulls.push_back({controls[3 * j], controls[3 * j + 1], controls[3 * j + 2],
-                         controls[(3 * j + 3) % controls.size()]});
+        hulls.push_back(
+            {controls[3 * j], controls[3 * j + 1], controls[3 * j + 2], controls[(3 * j + 3) % controls.size()]});
       return {std::move(curve), ordinary && ordinary_points(controls), interpolated, hulls};
     }
     case kBSpline: {
@@ -225,7 +225,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::size_t i = 0; i < knots.size(); ++i) {
       const Point p = curve.evaluate(knots[i]);
       promise(max_abs_difference(p, built->interpolated[i]) <= slack, "passes through its points",
-            max_abs_difference(p, built->interpolated[i]), slack);
+              max_abs_difference(p, built->interpolated[i]), slack);
     }
   }
   for (std::size_t i = 0; i < knots.size(); ++i)
@@ -244,9 +244,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check(bezier.size() == curve.segment_count(), "one Bezier segment per segment");
   for (std::size_t k = 0; k < bezier.size(); ++k) {
     promise(max_abs_difference(bezier[k][0], curve.evaluate_segment(k, 0.0)) <= slack, "b0 is the segment start",
-          max_abs_difference(bezier[k][0], curve.evaluate_segment(k, 0.0)), slack);
+            max_abs_difference(bezier[k][0], curve.evaluate_segment(k, 0.0)), slack);
     promise(max_abs_difference(bezier[k][3], curve.evaluate_segment(k, 1.0)) <= slack, "b3 is the segment end",
-          max_abs_difference(bezier[k][3], curve.evaluate_segment(k, 1.0)), slack);
+            max_abs_difference(bezier[k][3], curve.evaluate_segment(k, 1.0)), slack);
     for (const Point& b : bezier[k]) promise(finite(b), "finite Bezier control points");
   }
 
@@ -280,13 +280,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (curve.extrapolation() == Extrapolation::Clamp && !in_domain && std::isfinite(t[i])) {
       const Point end = curve.evaluate(t[i] < curve.t_begin() ? curve.t_begin() : curve.t_end());
       promise(derivative == 0 ? max_abs_difference(p, end) == 0.0 : max_abs_difference(p, Point(0.0)) == 0.0,
-            "clamp holds the end point, derivatives zero", t[i], static_cast<double>(derivative));
+              "clamp holds the end point, derivatives zero", t[i], static_cast<double>(derivative));
     }
     if (!many_threw)
       for (int d = 0; d < dim; ++d) {
         const double a = many[i * dim + d], b = p[d];
         promise((std::isnan(a) && std::isnan(b)) || a == b || std::fabs(a - b) <= 1e-9 * (std::fabs(b) + scale),
-              "evaluate_many agrees with evaluate", a, b);
+                "evaluate_many agrees with evaluate", a, b);
       }
   }
   if (!t.empty() && !single_threw) check(!many_threw, "evaluate_many throws only where evaluate does");
