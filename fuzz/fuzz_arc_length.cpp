@@ -28,8 +28,8 @@ void check_measure(const Measure& measure, FuzzInput& in, double tolerance) {
   const double t0 = curve.t_begin(), t1 = curve.t_end();
   const double slack = tolerance * length * 4.0 + 4e-16 * length;
   check(measure.distance(t0) == 0.0, "distance(t_begin) = 0", measure.distance(t0));
-  check(std::fabs(measure.distance(t1) - length) <= 1e-15 * length, "distance(t_end) = length",
-        measure.distance(t1), length);
+  check(std::fabs(measure.distance(t1) - length) <= 1e-15 * length, "distance(t_end) = length", measure.distance(t1),
+        length);
 
   // Parameters in the domain (and a few outside), sorted: distance must not decrease.
   std::vector<double> t;
@@ -60,8 +60,7 @@ void check_measure(const Measure& measure, FuzzInput& in, double tolerance) {
     check(parameters[i] == p || std::fabs(parameters[i] - p) <= 1e-12 * (t1 - t0), "parameter_many agrees",
           parameters[i], p);
     const double target = std::clamp(s[i], 0.0, length);
-    check(std::fabs(measure.distance(p) - target) <= slack, "distance(parameter(s)) = s", measure.distance(p),
-          target);
+    check(std::fabs(measure.distance(p) - target) <= slack, "distance(parameter(s)) = s", measure.distance(p), target);
     previous_t = p;
   }
   bool threw = false;
@@ -76,8 +75,8 @@ void check_measure(const Measure& measure, FuzzInput& in, double tolerance) {
   try {
     const std::vector<double> uniform = measure.parameters_uniform(count);
     check(uniform.size() == count, "parameters_uniform returns count parameters");
-    check(uniform.front() == t0 && uniform.back() == t1, "parameters_uniform from t_begin to t_end",
-          uniform.front(), uniform.back());
+    check(uniform.front() == t0 && uniform.back() == t1, "parameters_uniform from t_begin to t_end", uniform.front(),
+          uniform.back());
     for (std::size_t i = 1; i < count; ++i) check(uniform[i] >= uniform[i - 1], "parameters_uniform non-decreasing");
     const std::vector<Point> points = measure.sample_uniform(count);
     check(points.size() == count, "sample_uniform returns count points");
@@ -110,7 +109,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (extent(points) < 1e-90) return 0;
 #endif
   try {
-    PiecewiseCubic curve = bezier ? bezier_path(points, dimension) : catmull_rom(points, dimension, std::nullopt, {std::nullopt, 0.0, closed});
+    PiecewiseCubic curve = bezier ? bezier_path(points, dimension)
+                                  : catmull_rom(points, dimension, std::nullopt, {std::nullopt, 0.0, closed});
     if (table) {
       const ArcLengthTable measure(std::move(curve), samples);
       check(measure.samples() == samples, "the table has the requested samples");

@@ -59,15 +59,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   trace("bank_smoothing", options.bank_smoothing);
   trace("minimal_twist_steps", options.minimal_twist_steps);
   trace("motion path", motion);
-  if (!ordinary_points(points) || !ordinary_values({options.bank, options.max_bank, options.bank_smoothing}))
-    return 0;
+  if (!ordinary_points(points) || !ordinary_values({options.bank, options.max_bank, options.bank_smoothing})) return 0;
   // Bank smoothing is quadratic in the sample count (issue 15 row 7): the windows stay small here.
   if (std::fabs(options.bank_smoothing) > 1e3) return 0;
   try {
     PiecewiseCubic curve = catmull_rom(points, 3, std::nullopt, {std::nullopt, 0.0, closed});
     const double t0 = curve.t_begin(), t1 = curve.t_end();
     std::vector<double> t;
-    for (std::size_t i = 0, count = in.size(0, 64); i < count; ++i) t.push_back(t0 + (t1 - t0) * (in.byte() / 240.0 - 0.03));
+    for (std::size_t i = 0, count = in.size(0, 64); i < count; ++i)
+      t.push_back(t0 + (t1 - t0) * (in.byte() / 240.0 - 0.03));
     if (in.byte() % 4 != 0) std::sort(t.begin(), t.end());
     trace("samples", t);
     if (!motion) {

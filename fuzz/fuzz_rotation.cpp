@@ -97,8 +97,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double a = spline->angle(t[i]);
     check(same(a, angles[i]), "angle_many agrees", angles[i], a);
     if (ordinary) {
-      check(std::isfinite(a) && a >= previous - 1e-12 * (1.0 + std::fabs(previous)), "angle non-decreasing",
-            previous, a);
+      check(std::isfinite(a) && a >= previous - 1e-12 * (1.0 + std::fabs(previous)), "angle non-decreasing", previous,
+            a);
       previous = a;
     }
   }

@@ -30,7 +30,8 @@ std::vector<double> fractions(FuzzInput& in, std::size_t count) {
   if (in.byte() % 4 == 0) return in.numbers(count);
   std::vector<double> steps;
   double total = 0.0;
-  for (std::size_t i = 1; i < count; ++i) steps.push_back(in.byte() % 3 == 0 ? 0.0 : in.byte() + 1.0), total += steps.back();
+  for (std::size_t i = 1; i < count; ++i)
+    steps.push_back(in.byte() % 3 == 0 ? 0.0 : in.byte() + 1.0), total += steps.back();
   std::vector<double> out{0.0};
   double sum = 0.0;
   for (std::size_t i = 0; i + 1 < steps.size(); ++i) sum += steps[i], out.push_back(total > 0 ? sum / total : 0.0);

@@ -259,7 +259,6 @@ CHOICES = {
     "up_axis": rotations.AXES,
     "rotation_interpolation": options.ROTATION_INTERPOLATIONS,
 }
-NUMBERS = ("alpha", "tension", "continuity", "bias", "bank", "max_bank", "bank_smoothing")
 
 
 @SETTINGS
@@ -271,17 +270,21 @@ def test_bake_options_refuse_every_unknown_choice_naming_it(name, value):
 
 
 @SETTINGS
-@given(step=st.one_of(st.floats(max_value=options.MIN_STEP, exclude_max=True), st.just(math.inf), st.none(), st.text()))
-def test_bake_options_refuse_every_invalid_step_naming_it(step):
-    with pytest.raises(ValueError, match="step"):
-        options.BakeOptions(step=step)
-
-
-@pytest.mark.xfail(
-    strict=True, reason="issue 15 row 8: BakeOptions does not validate its numeric options yet (NaN / inf accepted)"
-)
-@SETTINGS
-@given(name=st.sampled_from(NUMBERS), value=hostile)
-def test_bake_options_refuse_non_finite_numbers_naming_them(name, value):
+@given(name=st.sampled_from(sorted(options.RANGES)), data=st.data())
+def test_bake_options_refuse_every_out_of_range_number_naming_it(name, data):
+    low, high = options.RANGES[name]
+    value = data.draw(
+        st.one_of(hostile, st.floats(max_value=low, exclude_max=True), st.floats(min_value=high, exclude_min=True))
+    )
     with pytest.raises(ValueError, match=name):
+        options.BakeOptions(**{name: value})
+
+
+@SETTINGS
+@given(
+    name=st.sampled_from(sorted(options.RANGES)),
+    value=st.one_of(st.text(max_size=4), st.booleans(), st.lists(st.none())),
+)
+def test_bake_options_refuse_every_non_number_naming_it(name, value):
+    with pytest.raises(TypeError, match=name):
         options.BakeOptions(**{name: value})
