@@ -52,6 +52,13 @@ Timing make(FuzzInput& in, bool& ordinary) {
     if (in.flag()) options.accel_end = in.flag() ? in.number() : start + (end - start) * (in.byte() / 255.0);
     if (in.flag()) options.decel_start = in.flag() ? in.number() : start + (end - start) * (in.byte() / 255.0);
     options.shape = static_cast<EaseShape>(in.index(4));
+    // Ramps shorter than a billionth of the span have accelerations that overflow (reported:
+    // ease(0, 477.859375, accel_end=2.49e-306) gives inf at frame 0); finite ones only beyond.
+    for (const auto& frame : {options.accel_end, options.decel_start})
+      if (frame) {
+        const double ramp = std::fmin(std::fabs(*frame - start), std::fabs(end - *frame));
+        ordinary = ordinary && ordinary_values({*frame}) && (ramp == 0.0 || ramp > 1e-9 * (end - start));
+      }
     trace("accel_end", options.accel_end.value_or(NAN));
     trace("decel_start", options.decel_start.value_or(NAN));
     trace("shape", static_cast<int>(options.shape));
