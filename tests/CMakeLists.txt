@@ -1,5 +1,6 @@
 # Every test runs under ctest: GoogleTest (native), pytest (Python module), and the headless
-# Blender suite once per Blender (3.4 binary, 4.5 and 5.0 bpy modules).
+# Blender suite once per Blender (3.4 binary; 4.2, 4.5, 5.0 and 5.3 bpy modules), and the install
+# tests on the zips tools/package writes into dist/.
 find_package(GTest REQUIRED)
 file(GLOB PATHPACE_NATIVE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/native/*.cpp)
 add_executable(pathpace_native_tests ${PATHPACE_NATIVE_TESTS})
@@ -20,7 +21,12 @@ set_tests_properties(python PROPERTIES ENVIRONMENT "PATHPACE_PACKAGE_PARENT=${CM
 # bpy modules from PyPI in their own venvs (4.5 and 5.0, slotted actions). A missing Blender is
 # a loud skip (exit 77), see tests/blender/run_blender.
 set(PATHPACE_BLENDER_BINARY "blender" CACHE STRING "Blender binary for the 3.4 suite")
-set(PATHPACE_BPY_VENVS "4.5;5.0" CACHE STRING "bpy versions with a venv at .venv-bpy-<version>")
+set(PATHPACE_BPY_VENVS "4.2;4.5;5.0;5.3" CACHE STRING "bpy versions with a venv at .venv-bpy-<version>")
+# Blender 5.1+ runs Python 3.13: its suites run the cp313 module tools/package builds (a missing
+# build is a loud skip). Every other Blender here runs 3.11, this build's module.
+set(PATHPACE_CP313_PACKAGE_DIR ${CMAKE_SOURCE_DIR}/build-package/cp313/build/pathpace
+    CACHE PATH "The assembled package with the cp313 module (tools/package)")
+set(PATHPACE_CP313_BPY_VENVS "5.3" CACHE STRING "bpy versions that run Python 3.13")
 # The hostile-input suite (tests/hostile: NaN / inf / huge values, linked and locked data,
 # mirrored and zero-scale parents, wrong types, limits) runs the same way, as hostile-<version>.
 set(_blender_tests)
@@ -30,10 +36,45 @@ foreach(_suite blender hostile)
                    ${PATHPACE_PACKAGE_DIR} ${PATHPACE_BLENDER_BINARY})
   list(APPEND _blender_tests ${_suite}-3.4)
   foreach(_version ${PATHPACE_BPY_VENVS})
+    set(_package ${PATHPACE_PACKAGE_DIR})
+    if(_version IN_LIST PATHPACE_CP313_BPY_VENVS)
+      set(_package ${PATHPACE_CP313_PACKAGE_DIR})
+    endif()
     add_test(NAME ${_suite}-${_version}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender --suite ${CMAKE_CURRENT_SOURCE_DIR}/${_suite}
-                     ${_version} ${PATHPACE_PACKAGE_DIR} ${CMAKE_SOURCE_DIR}/.venv-bpy-${_version}/bin/python)
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/if_built ${_package}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/blender/run_blender --suite ${CMAKE_CURRENT_SOURCE_DIR}/${_suite}
+                     ${_version} ${_package} ${CMAKE_SOURCE_DIR}/.venv-bpy-${_version}/bin/python)
     list(APPEND _blender_tests ${_suite}-${_version})
   endforeach()
 endforeach()
 set_tests_properties(${_blender_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Install tests (tests/install): the zips in dist/ installed as users install them, used, disabled
+# and removed, on every Blender here: the add-on zip on 3.4 (Preferences > Install), the
+# extension on 4.2+ (package_install_files into user_default); install-mismatch-* install a copy
+# whose module for that Python is renamed and expect the one-sentence message. tools/test runs
+# tools/package first; a zip that is not built is a loud skip.
+set(PATHPACE_DIST_DIR ${CMAKE_SOURCE_DIR}/dist CACHE PATH "Where tools/package writes the zips")
+set(_addon_zip ${PATHPACE_DIST_DIR}/pathpace-${PROJECT_VERSION}-addon.zip)
+set(_extension_zip ${PATHPACE_DIST_DIR}/pathpace-${PROJECT_VERSION}-linux-x64.zip)
+set(_install_tests install-3.4 install-mismatch-3.4)
+add_test(NAME install-3.4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install 3.4 ${_addon_zip}
+                                  ${PATHPACE_BLENDER_BINARY} --kind addon)
+add_test(NAME install-mismatch-3.4 COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install 3.4 ${_addon_zip}
+                                           ${PATHPACE_BLENDER_BINARY} --kind addon --mismatch)
+foreach(_version ${PATHPACE_BPY_VENVS})
+  add_test(NAME install-${_version}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install ${_version} ${_extension_zip}
+                   ${CMAKE_SOURCE_DIR}/.venv-bpy-${_version}/bin/python --kind extension)
+  add_test(NAME install-mismatch-${_version}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install ${_version} ${_extension_zip}
+                   ${CMAKE_SOURCE_DIR}/.venv-bpy-${_version}/bin/python --kind extension --mismatch)
+  list(APPEND _install_tests install-${_version} install-mismatch-${_version})
+endforeach()
+# The cp310 module (Blender 3.x - 4.1) meets no Blender here: plain CPython 3.10 (.venv-py3.10,
+# tools/deps) imports it from the add-on zip.
+add_test(NAME install-cp310
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/if_built ${_addon_zip}
+                 ${CMAKE_SOURCE_DIR}/.venv-py3.10/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/install/smoke_cp310.py ${_addon_zip})
+list(APPEND _install_tests install-cp310)
+set_tests_properties(${_install_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
