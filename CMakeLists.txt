@@ -93,6 +93,14 @@ if(PATHPACE_BUILD_PYTHON)
                      COMMAND ${CMAKE_COMMAND} -DADDON=${CMAKE_CURRENT_SOURCE_DIR}/addon -DPACKAGE=${PATHPACE_PACKAGE_DIR}
                              -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/prune_package.cmake)
   add_dependencies(_native pathpace_addon)
+
+  # A wheel (pyproject.toml, scikit-build-core): the assembled package, module included, as the
+  # importable `pathpace`; no stubs (the .pyi is for the tests and editors).
+  if(SKBUILD)
+    install(TARGETS _native LIBRARY DESTINATION pathpace)
+    install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/addon/ DESTINATION pathpace
+            FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+  endif()
 endif()
 
 # ---- fuzz targets (libFuzzer; see fuzz/CMakeLists.txt and tools/fuzz) ------------------------
