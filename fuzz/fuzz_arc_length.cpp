@@ -104,10 +104,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // Arc length integrates |P'|: at ordinary points it is finite; beyond, only the refusals and the
   // sanitizers are checked (by the library's own limits tests).
   if (!ordinary_points(points)) return 0;
-#ifdef PATHPACE_FUZZ_SKIP_KNOWN
-  // Issue 15 row 13 (known, being fixed): a curve of extent ~1e-158 subdivides to depth 48.
-  if (extent(points) < 1e-90) return 0;
-#endif
   try {
     PiecewiseCubic curve = bezier ? bezier_path(points, dimension)
                                   : catmull_rom(points, dimension, std::nullopt, {std::nullopt, 0.0, closed});

@@ -67,8 +67,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         }
     }
   }
-  // bezier_point does not validate its controls (NaN / inf propagate) while bezier_points refuses
-  // them (reported in issue 15), so the two agree on refusals only at finite controls.
-  if (!single_threw && ordinary) check(!many_threw, "bezier_points throws only where bezier_point does");
+  // Both check the controls the same way, so they refuse the same calls.
+  if (!single_threw) check(!many_threw, "bezier_points throws only where bezier_point does");
   return 0;
 }

@@ -38,15 +38,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool ordinary = ordinary_values({options.tension, options.continuity, options.bias}) &&
                         std::fabs(options.tension) <= 1e3 && std::fabs(options.continuity) <= 1e3 &&
                         std::fabs(options.bias) <= 1e3 && (!times || ordinary_values(*times));
-#ifdef PATHPACE_FUZZ_SKIP_KNOWN
-  // Issue 15 row 12 (known, being fixed): a key component of 1e155 (its square overflows) never returns.
-  for (const Point& p : raw)
-    for (int d = 0; d < 4; ++d)
-      if (std::fabs(p[d]) > 1e150) return 0;
-  // Reported with row 12 / 13 (the same deep subdivision of the angle integral): closed
-  // kochanek_bartels keys with times [-0.015625, 120.6875, 1e155] never finish constructing.
-  if (times && !ordinary_values(*times)) return 0;
-#endif
   std::vector<Quat> keys;
   for (const Point& p : raw) keys.emplace_back(p.x, p.y, p.z, p.w);
   std::optional<RotationSpline> spline;
@@ -61,8 +52,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (i > 0) check(glm::dot(stored[i - 1], stored[i]) >= 0.0, "stored keys sign-continuous", i);
   }
   const auto& knots = spline->knots();
-  // (At ordinary times only: knot spacings of 5e-324 miss the keys, reported in issue 15.)
-  for (std::size_t i = 0; ordinary && i < knots.size(); ++i) {
+  // Every accepted knot spacing is resolvable (kMinKnotInterval, kMinKnotIntervalRatio), so the
+  // keys are met at any accepted times; at extreme shape parameters too.
+  for (std::size_t i = 0; i < knots.size(); ++i) {
     const Quat q = spline->evaluate(knots[i]);
     const double angle = rotation_angle_between(q, stored[i % stored.size()]);
     check(angle <= 1e-6, "the key orientation at its knot", static_cast<double>(i), angle);
@@ -73,13 +65,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (double& value : t)
     if (in.byte() % 4 != 0) value = t0 + (t1 - t0) * (in.byte() / 240.0 - 0.03);
   t.erase(std::remove_if(t.begin(), t.end(), [](double v) { return !std::isfinite(v); }), t.end());
-#ifdef PATHPACE_FUZZ_SKIP_KNOWN
-  // Known, reported: a closed spline at |t| ~ 1e300 converts its period count to long (UB,
-  // rotation.cpp locate()). Only parameters whose period count fits here.
-  if (spline->closed())
-    t.erase(std::remove_if(t.begin(), t.end(), [&](double v) { return std::fabs(v - t0) > 1e15 * (t1 - t0); }),
-            t.end());
-#endif
   std::sort(t.begin(), t.end());
   std::vector<double> many(4 * t.size()), omega(3 * t.size()), angles(t.size());
   spline->evaluate_many(t.data(), t.size(), many.data());

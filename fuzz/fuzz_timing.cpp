@@ -17,14 +17,6 @@ using namespace pathpace::fuzz;
 
 namespace {
 
-#ifdef PATHPACE_FUZZ_SKIP_KNOWN
-// Known, reported: Timing::ease(0, 476.921875, decel_start=1e-158, shape="parabolic") decreases
-// by 1.6e-268 between two frames. Decreases below this are tolerated until that is fixed.
-constexpr double kMonotoneSlack = 1e-15;
-#else
-constexpr double kMonotoneSlack = 0.0;
-#endif
-
 // Fractions for from_keys: mostly a valid non-decreasing run from 0 to 1, sometimes anything.
 std::vector<double> fractions(FuzzInput& in, std::size_t count) {
   if (in.byte() % 4 == 0) return in.numbers(count);
@@ -52,13 +44,10 @@ Timing make(FuzzInput& in, bool& ordinary) {
     if (in.flag()) options.accel_end = in.flag() ? in.number() : start + (end - start) * (in.byte() / 255.0);
     if (in.flag()) options.decel_start = in.flag() ? in.number() : start + (end - start) * (in.byte() / 255.0);
     options.shape = static_cast<EaseShape>(in.index(4));
-    // Ramps shorter than a billionth of the span have accelerations that overflow (reported:
-    // ease(0, 477.859375, accel_end=2.49e-306) gives inf at frame 0); finite ones only beyond.
+    // Ramps shorter than kMinRampFraction of the span count as none, so every accel_end and
+    // decel_start inside the span gives finite accelerations at ordinary spans.
     for (const auto& frame : {options.accel_end, options.decel_start})
-      if (frame) {
-        const double ramp = std::fmin(std::fabs(*frame - start), std::fabs(end - *frame));
-        ordinary = ordinary && ordinary_values({*frame}) && (ramp == 0.0 || ramp > 1e-9 * (end - start));
-      }
+      if (frame) ordinary = ordinary && ordinary_values({*frame});
     trace("accel_end", options.accel_end.value_or(NAN));
     trace("decel_start", options.decel_start.value_or(NAN));
     trace("shape", static_cast<int>(options.shape));
@@ -95,16 +84,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const double start = timing->start(), end = timing->end();
-#ifdef PATHPACE_FUZZ_SKIP_KNOWN
-  // Known, reported: Timing::ease(-1.8e308, 1.8e308) is accepted (end - start overflows) and gives
-  // NaN fractions; constant(-1.8e308, 1.8e308) gives 0 at frame 0. Only ordinary spans here.
-  if (!ordinary) return 0;
-#endif
   check(std::isfinite(start) && std::isfinite(end) && start < end, "finite start < end", start, end);
-  // A few rounding units: Timing::ease(0, 1, decel_start=0, shape="sine") gives 1.1e-16 at start
-  // (reported in issue 15; exactly 0 is the documented value).
-  check(std::fabs(timing->fraction(start)) <= 4e-16, "fraction(start) = 0", timing->fraction(start));
-  check(std::fabs(timing->fraction(end) - 1.0) <= 1e-12, "fraction(end) = 1", timing->fraction(end));
+  check(timing->fraction(start) == 0.0, "fraction(start) = 0", timing->fraction(start));
+  check(timing->fraction(end) == 1.0, "fraction(end) = 1", timing->fraction(end));
 
   std::vector<double> frames = in.numbers(in.size(0, 24));
   for (double& f : frames)
@@ -125,7 +107,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const bool outside = frames[i] < start || frames[i] > end;
       if (derivative == 0) {
         check(value >= 0.0 && value <= 1.0, "fraction in [0, 1]", frames[i], value);
-        check(value >= previous - kMonotoneSlack, "fraction non-decreasing", previous, value);
+        check(value >= previous, "fraction non-decreasing", previous, value);
         previous = value;
       } else if (outside) {
         check(value == 0.0, "derivatives zero outside [start, end]", frames[i], value);

@@ -29,7 +29,7 @@ PiecewiseCubic bezier_path(const std::vector<Point>& controls, int dimension,
       fail("times must have ", segment_count + 1, " entries (one per anchor",
            closed ? ", plus the time back at the first" : "", ") for ", segment_count, " Bezier segments, got ",
            times->size());
-    require_strictly_increasing(*times, "times");
+    require_resolvable_times(*times, "times");
   }
   std::vector<double> knots = times ? *times : uniform_knots(segment_count);
   std::vector<CubicSegment> segments(segment_count);
@@ -79,6 +79,8 @@ Point de_casteljau(std::vector<Point>& work, const std::vector<Point>& controls,
 
 Point bezier_point(const std::vector<Point>& controls, double u, int derivative) {
   require_bezier_arguments(controls, derivative);
+  // All four components: unused ones are zero, and a NaN anywhere would poison every point.
+  require_finite_points(controls, 4, "control_points");
   std::vector<Point> work;
   return de_casteljau(work, hodograph(controls, derivative), u);
 }

@@ -34,6 +34,16 @@ CubicSegment bezier_segment(const Point& b0, const Point& b1, const Point& b2, c
   return s;
 }
 
+namespace {
+
+// The power-basis segment's Bezier controls: b0 = c0, b1 = c0 + c1/3, b2 = c0 + (2 c1 + c2)/3,
+// b3 = c0 + c1 + c2 + c3 (the inverse of bezier_segment).
+std::array<Point, 4> bezier_controls(const CubicSegment& s) {
+  return {s.c0, s.c0 + s.c1 / 3.0, s.c0 + (2.0 * s.c1 + s.c2) / 3.0, s.c0 + s.c1 + s.c2 + s.c3};
+}
+
+}  // namespace
+
 PiecewiseCubic::PiecewiseCubic(std::vector<double> knots, std::vector<CubicSegment> segments, int dimension,
                                bool closed)
     : knots_(std::move(knots)), segments_(std::move(segments)), dimension_(dimension), closed_(closed) {
@@ -58,6 +68,18 @@ PiecewiseCubic::PiecewiseCubic(std::vector<double> knots, std::vector<CubicSegme
                dimension_ > 3 ? format_number(s.c0[3]) : "", ")) has the non-finite coefficient c", j, "[", d,
                "] = ", (*c[j])[d],
                ": the points are too large for double precision (their differences or tangents overflow)");
+  }
+  // Finite coefficients can still have Bezier handles beyond DBL_MAX (points at 1.8e308 with a
+  // tangent pointing outwards over a long interval: b2 = p1 - h m1 / 3 overflows), and to_bezier
+  // would hand those out as inf; refused the same way.
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    const std::array<Point, 4> b = bezier_controls(segments_[k]);
+    for (int j = 0; j < 4; ++j)
+      for (int d = 0; d < dimension_; ++d)
+        if (!std::isfinite(b[j][d]))
+          fail("the curve's segment ", k, " (from t = ", knots_[k], " to t = ", knots_[k + 1],
+               ") has the non-finite Bezier control point b", j, "[", d, "] = ", b[j][d],
+               ": the points are too large for double precision (a handle lies beyond 1.8e308)");
   }
   // Components past the dimension stay exactly zero, so dvec4 norms are D-dimensional norms.
   for (auto& s : segments_)
@@ -141,7 +163,11 @@ Point PiecewiseCubic::evaluate_hinted(double t, int derivative, std::size_t& hin
       case Extrapolation::Cyclic: {
         if (!std::isfinite(t)) fail("parameter must be finite for cyclic extrapolation, got ", t);
         const double period = end - begin;
-        double wrapped = std::fmod(t - begin, period);
+        // fmod is exact; where t - begin overflows (t near DBL_MAX, begin < 0) each term is reduced
+        // first, which is exact too up to the one rounding of their difference.
+        const double offset = t - begin;
+        double wrapped = std::isfinite(offset) ? std::fmod(offset, period)
+                                               : std::fmod(std::fmod(t, period) - std::fmod(begin, period), period);
         if (wrapped < 0.0) wrapped += period;
         t = begin + wrapped;
         break;
@@ -173,10 +199,7 @@ void PiecewiseCubic::evaluate_many(const double* t, std::size_t count, int deriv
 
 std::vector<std::array<Point, 4>> PiecewiseCubic::to_bezier() const {
   std::vector<std::array<Point, 4>> controls(segments_.size());
-  for (std::size_t k = 0; k < segments_.size(); ++k) {
-    const CubicSegment& s = segments_[k];
-    controls[k] = {s.c0, s.c0 + s.c1 / 3.0, s.c0 + (2.0 * s.c1 + s.c2) / 3.0, s.c0 + s.c1 + s.c2 + s.c3};
-  }
+  for (std::size_t k = 0; k < segments_.size(); ++k) controls[k] = bezier_controls(segments_[k]);
   return controls;
 }
 

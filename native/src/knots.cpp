@@ -2,11 +2,22 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <string>
 
 #include "pathpace/errors.hpp"
 #include "pathpace/norms.hpp"
 
 namespace pathpace {
+
+std::string unresolvable_interval(double a, double b) {
+  const double h = b - a;
+  if (!(h >= kMinKnotInterval))
+    return "below the shortest accepted interval, " + format_number(kMinKnotInterval) + " (curves divide by it)";
+  if (h < kMinKnotIntervalRatio * std::fmax(std::fabs(a), std::fabs(b)))
+    return "shorter than " + format_number(kMinKnotIntervalRatio) +
+           " of the times' magnitude: too short to resolve a parameter inside it";
+  return "";
+}
 
 std::vector<double> knots_from_alpha(const std::vector<Point>& points, double alpha, bool closed) {
   if (!std::isfinite(alpha) || alpha < 0.0 || alpha > 1.0) fail("alpha must be in [0, 1], got ", alpha);
@@ -22,6 +33,9 @@ std::vector<double> knots_from_alpha(const std::vector<Point>& points, double al
       fail("points[", i, "] and points[", j, "] are equal; with alpha = ", alpha,
            " repeated consecutive points give a zero-length knot interval (remove the repeat or use alpha = 0)");
     knots[i + 1] = knots[i] + (alpha == 0.0 ? 1.0 : std::pow(chord, alpha));
+    if (const std::string why = unresolvable_interval(knots[i], knots[i + 1]); !why.empty())
+      fail("points[", i, "] and points[", j, "] are too close for alpha = ", alpha, ": their knot interval ",
+           knots[i + 1] - knots[i], " (after ", knots[i], ") is ", why);
   }
   return knots;
 }
@@ -31,8 +45,19 @@ std::vector<double> checked_times(const std::vector<double>& times, std::size_t 
   if (times.size() != expected)
     fail("times must have ", expected, " entries for ", point_count, " points",
          closed ? " on a closed curve (one more: the time back at the first point)" : "", ", got ", times.size());
-  require_strictly_increasing(times, "times");
+  require_resolvable_times(times, "times");
   return times;
+}
+
+void require_resolvable_times(const std::vector<double>& times, const char* name) {
+  require_strictly_increasing(times, name);
+  for (std::size_t i = 1; i < times.size(); ++i)
+    if (const std::string why = unresolvable_interval(times[i - 1], times[i]); !why.empty())
+      fail(name, "[", i, "] - ", name, "[", i - 1, "] = ", times[i] - times[i - 1], " (", name, "[", i - 1,
+           "] = ", times[i - 1], ", ", name, "[", i, "] = ", times[i], ") is ", why);
+  if (!times.empty() && !std::isfinite(times.back() - times.front()))
+    fail(name, " span ", name, "[0] = ", times.front(), " to ", name, "[", times.size() - 1, "] = ", times.back(),
+         ", a length that overflows double precision");
 }
 
 std::vector<double> uniform_knots(std::size_t segments) {

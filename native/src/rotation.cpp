@@ -187,12 +187,16 @@ RotationSpline::Locus RotationSpline::locate(double t) const {
       return locus;
     }
     if (!std::isfinite(t)) fail("parameter must be finite for a closed rotation spline, got ", t);
+    // The period count stays a double: at t = 1e300 it is 5e299, far beyond any integer type (a
+    // conversion to long was UB). Where t - t_begin overflows (t near DBL_MAX, t_begin < 0) the count
+    // is inf and t lands on a domain end: still a unit quaternion, and an infinite angle.
     const double period = end - begin;
     const double periods = std::floor((t - begin) / period);
     t -= periods * period;
     t = std::min(std::max(t, begin), end);
-    locus.periods = static_cast<long>(periods);
-    if (seam_sign_ < 0.0 && (locus.periods % 2 != 0)) locus.sign = -1.0;
+    locus.periods = periods;
+    // Odd counts run from -q_0; every double beyond 2^53 is even, so the parity stays exact.
+    if (seam_sign_ < 0.0 && std::fmod(periods, 2.0) != 0.0) locus.sign = -1.0;
   }
   const auto it = std::upper_bound(knots_.begin() + 1, knots_.end() - 1, t);
   locus.segment = static_cast<std::size_t>(it - (knots_.begin() + 1));
@@ -243,7 +247,8 @@ double RotationSpline::AngleSpeed::operator()(std::size_t k, double u) const {
 double RotationSpline::angle(double t, SpeedIntegralHint& hint) const {
   const Locus l = locate(t);
   const double inside = knots_[l.segment] + l.u * (knots_[l.segment + 1] - knots_[l.segment]);
-  return angle_table().integral(inside, AngleSpeed{this}, hint) + static_cast<double>(l.periods) * total_angle();
+  const double whole = l.periods == 0.0 ? 0.0 : l.periods * total_angle();  // 0 * inf periods: no turn at all
+  return angle_table().integral(inside, AngleSpeed{this}, hint) + (std::isnan(whole) ? 0.0 : whole);
 }
 
 double RotationSpline::angle(double t) const {

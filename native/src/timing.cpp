@@ -5,6 +5,7 @@
 
 #include "pathpace/constants.hpp"
 #include "pathpace/errors.hpp"
+#include "pathpace/knots.hpp"
 #include "pathpace/monotone.hpp"
 #include "pathpace/names.hpp"
 
@@ -16,6 +17,11 @@ void require_span(double start, double end) {
   require_finite(start, "start");
   require_finite(end, "end");
   if (!(end > start)) fail("end must come after start: start = ", start, ", end = ", end);
+  // -1.8e308 to 1.8e308 made every ease fraction NaN and a constant one 0 at frame 0.
+  if (!std::isfinite(end - start))
+    fail("end - start must be finite: start = ", start, ", end = ", end, " span more than double precision holds");
+  if (const std::string why = unresolvable_interval(start, end); !why.empty())
+    fail("end - start = ", end - start, " (start = ", start, ", end = ", end, ") is ", why);
 }
 
 void require_keys(const std::vector<double>& frames, const std::vector<double>& values, const char* values_name) {
@@ -23,7 +29,7 @@ void require_keys(const std::vector<double>& frames, const std::vector<double>& 
     fail("frames and ", values_name, " must have the same length, got ", frames.size(), " frames and ", values.size(),
          " ", values_name);
   if (frames.size() < 2) fail("a keyed timing needs at least 2 keys, got ", frames.size());
-  require_strictly_increasing(frames, "frames");
+  require_resolvable_times(frames, "frames");
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isfinite(values[i])) fail(values_name, "[", i, "] must be finite, got ", values[i]);
 }
@@ -116,11 +122,15 @@ Timing Timing::ease(double start, double end, const EaseOptions& options) {
   timing.shape_ = options.shape;
   timing.accel_fraction_ = (accel_end - start) / span;
   timing.decel_fraction_ = (decel_start - start) / span;
-  if (accel_end == start) timing.accel_fraction_ = 0.0;
-  if (decel_start == end) timing.decel_fraction_ = 1.0;
+  if (accel_end == start || timing.accel_fraction_ < kMinRampFraction) timing.accel_fraction_ = 0.0;
+  if (decel_start == end || 1.0 - timing.decel_fraction_ < kMinRampFraction) timing.decel_fraction_ = 1.0;
   // Cruise speed v0 from covering the whole path: v0 (k2 - k1 + rho (k1 + 1 - k2)) = 1.
   const double k1 = timing.accel_fraction_, k2 = timing.decel_fraction_;
   timing.cruise_ = 1.0 / ((k2 - k1) + ramp_distance(options.shape) * (k1 + 1.0 - k2));
+  const double v0 = timing.cruise_;
+  timing.accel_phi_ = k1 > 0.0 ? v0 * k1 * ramp(options.shape, 1.0).integral : 0.0;
+  timing.decel_phi_ =
+      std::max(timing.accel_phi_, k2 < 1.0 ? 1.0 - v0 * (1.0 - k2) * ramp(options.shape, 1.0).integral : 1.0);
   return timing;
 }
 
@@ -199,11 +209,11 @@ double Timing::evaluate_ease(double tau, int derivative) const {
     return v0 * ramp_in.dr / k1;
   }
   if (tau < k2 || k2 >= 1.0) {
-    if (derivative == 0) return std::min(1.0, v0 * (k1 * ramp_distance(shape_) + tau - k1));
+    if (derivative == 0) return std::clamp(v0 * (k1 * ramp_distance(shape_) + tau - k1), accel_phi_, decel_phi_);
     return derivative == 1 ? v0 : 0.0;
   }
   const Ramp ramp_out = ramp(shape_, (1.0 - tau) / (1.0 - k2));
-  if (derivative == 0) return 1.0 - v0 * (1.0 - k2) * ramp_out.integral;
+  if (derivative == 0) return std::max(decel_phi_, 1.0 - v0 * (1.0 - k2) * ramp_out.integral);
   if (derivative == 1) return v0 * ramp_out.r;
   return -v0 * ramp_out.dr / (1.0 - k2);
 }
@@ -225,6 +235,7 @@ double Timing::evaluate(double frame, int derivative) const {
   if (frame < start_) return 0.0;
   if (frame > end_) return derivative == 0 ? 1.0 : 0.0;
   if (derivative == 0 && frame == end_) return 1.0;
+  if (derivative == 0 && frame == start_) return 0.0;  // exactly: the ease-out formula gives 1 - (1 + eps)
   const double span = end_ - start_;
   switch (kind_) {
     case Kind::Constant:
@@ -233,7 +244,8 @@ double Timing::evaluate(double frame, int derivative) const {
       return derivative == 1 ? 1.0 / span : 0.0;
     case Kind::Ease: {
       const double scale = derivative == 0 ? 1.0 : (derivative == 1 ? 1.0 / span : 1.0 / (span * span));
-      return evaluate_ease((frame - start_) / span, derivative) * scale;
+      const double value = evaluate_ease((frame - start_) / span, derivative) * scale;
+      return derivative == 0 ? std::clamp(value, 0.0, 1.0) : value;
     }
     case Kind::Keys: {
       const double value = curve_->evaluate(frame, derivative).x;

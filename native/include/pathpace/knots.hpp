@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "pathpace/cubic.hpp"
@@ -14,8 +15,28 @@ namespace pathpace {
 // points would give a zero-length interval and are rejected, naming the pair.
 std::vector<double> knots_from_alpha(const std::vector<Point>& points, double alpha, bool closed);
 
+// Shortest knot interval accepted, absolute: curves divide by it (the rate of a half turn is
+// 2 pi / h, a derivative is dP/du / h), and above 1e-300 such quotients stay finite with eight
+// orders of magnitude to spare, while subnormal intervals (below 2.2e-308) have lost precision too.
+inline constexpr double kMinKnotInterval = 1e-300;
+
+// Shortest knot interval accepted relative to its knots' magnitude: within an interval of
+// 1e-12 |t| the parameter u = (t - t_k) / h is resolved only to eps / 1e-12 = 2.2e-4 of the
+// segment (about 4500 distinct values); below it evaluation inside the segment is rounding noise
+// and keys are missed (5e-324-spaced knots put a key 90 degrees off).
+inline constexpr double kMinKnotIntervalRatio = 1e-12;
+
+// Why the interval [a, b] (a < b) is too short under the two limits above, or "" when it is not.
+std::string unresolvable_interval(double a, double b);
+
+// Times finite, strictly increasing, every interval at least kMinKnotInterval and
+// kMinKnotIntervalRatio of its knots' magnitude, and the whole span finite; throws naming the
+// interval (`name`[i] - `name`[i-1]) and its value.
+void require_resolvable_times(const std::vector<double>& times, const char* name);
+
 // Explicit knot times for `point_count` points: open curves need one time per point; closed
-// curves one more, the time at which the curve is back at the first point. Validated.
+// curves one more, the time at which the curve is back at the first point. Validated by
+// require_resolvable_times.
 std::vector<double> checked_times(const std::vector<double>& times, std::size_t point_count, bool closed);
 
 // Uniform knots 0, 1, ..., segments: the default parametrization of every builder without times.

@@ -133,9 +133,9 @@ class RotationSpline {
   struct Locus {  // where a parameter falls
     std::size_t segment;
     double u;
-    bool held;     // outside an open spline's domain: end orientation held, omega = 0
-    double sign;   // closed: -1 on periods that run from -q_0
-    long periods;  // closed: whole periods between t_begin and t
+    bool held;       // outside an open spline's domain: end orientation held, omega = 0
+    double sign;     // closed: -1 on periods that run from -q_0
+    double periods;  // closed: whole periods between t_begin and t (a double: 1e300 / period fits no integer)
   };
 
   Locus locate(double t) const;

@@ -43,12 +43,21 @@ inline constexpr Named<EaseShape> kEaseShapeNames[] = {{EaseShape::Sine, "sine"}
 EaseShape parse_ease_shape(const std::string& name);
 const char* ease_shape_name(EaseShape shape);
 
+// A ramp shorter than this fraction of the span counts as no ramp (accel_end at start, or
+// decel_start at end): its acceleration grows as 1 / length (inf at 2.5e-306 of the span) and the
+// distance it covers is below the rounding of the fraction near it (a ramp of 2e-161 made the
+// fraction fall back to 0 at its end), while 1e-9 of even a 10^5-frame span is 1e-4 frame, shorter
+// than any frame step Blender keeps.
+inline constexpr double kMinRampFraction = 1e-9;
+
 struct EaseOptions {
   // Frame where the ease-in ends (cruise speed reached). Default: start + (end - start) / 3, or
   // decel_start if that is given and earlier.
   std::optional<double> accel_end;
   // Frame where the ease-out begins. Default: end - (end - start) / 3, or accel_end if that is
   // given and later. accel_end == decel_start: no cruise, the speed peaks at that frame.
+  // Ramps shorter than kMinRampFraction of the span are dropped (accel_end() reports start,
+  // decel_start() reports end).
   std::optional<double> decel_start;
   EaseShape shape = EaseShape::Sine;
 };
@@ -57,7 +66,9 @@ class Timing {
  public:
   enum class Kind { Constant, Ease, Keys, Speed };
 
-  // All factories validate and throw std::invalid_argument naming the offending input.
+  // All factories validate and throw std::invalid_argument naming the offending input. The span
+  // [start, end] (constant, ease) must be finite, as must end - start, and resolvable under
+  // kMinKnotInterval and kMinKnotIntervalRatio (knots.hpp), like every knot interval.
   static Timing constant(double start, double end);
   static Timing ease(double start, double end, const EaseOptions& options = {});
   // frames strictly increasing (>= 2 keys); fractions non-decreasing, fractions[0] == 0 and
@@ -77,7 +88,7 @@ class Timing {
   // the formulas apply (at start and end their one-sided values from inside; at an interior
   // frame where a derivative jumps, such as the end of a parabolic ramp, the value of the piece
   // that starts there). Outside, the fraction is clamped to 0 or 1 and the derivatives are 0.
-  // NaN throws.
+  // The fraction is exactly 0 at start and exactly 1 at end. NaN throws.
   double evaluate(double frame, int derivative = 0) const;
   double fraction(double frame) const { return evaluate(frame, 0); }
   double rate(double frame) const { return evaluate(frame, 1); }
@@ -103,6 +114,10 @@ class Timing {
   // Ease, in normalized time tau = (f - start) / (end - start): ramps over [0, k1] and [k2, 1],
   // cruise speed v0 (fraction per unit tau).
   double accel_fraction_ = 0.0, decel_fraction_ = 1.0, cruise_ = 1.0;
+  // The fraction where the ease-in ends and where the ease-out begins, each computed by its own
+  // piece's formula; the cruise is clamped between them and the ease-out kept above the second,
+  // so rounding where two pieces meet cannot make the fraction step back.
+  double accel_phi_ = 0.0, decel_phi_ = 1.0;
   EaseShape shape_ = EaseShape::Parabolic;
   std::vector<double> key_frames_, key_values_;
   // Keys: the monotone fraction curve. Speed: the monotone speed curve (1-D, frames as knots)
