@@ -82,8 +82,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const double a = spline->angle(t[i]);
     check(same(a, angles[i]), "angle_many agrees", angles[i], a);
     if (ordinary) {
-      check(std::isfinite(a) && a >= previous - 1e-12 * (1.0 + std::fabs(previous)), "angle non-decreasing", previous,
-            a);
+      // Closed: the angle grows with the period count and passes DBL_MAX near |t| = 1e308 (+-inf).
+      if (std::fabs(t[i]) <= 1e100) check(std::isfinite(a), "finite angle", t[i], a);
+      const double slack = std::isfinite(previous) ? 1e-12 * (1.0 + std::fabs(previous)) : 0.0;
+      check(!std::isnan(a) && a >= previous - slack, "angle non-decreasing", previous, a);
       previous = a;
     }
   }

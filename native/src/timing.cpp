@@ -226,7 +226,10 @@ double Timing::evaluate_speed(double frame, int derivative) const {
   const double h = curve.segment_length_in_t(k);
   const double u = (frame - curve.knots()[k]) / h;
   const double partial = h * u * (s.c0.x + u * (s.c1.x / 2.0 + u * (s.c2.x / 3.0 + u * s.c3.x / 4.0)));
-  return std::clamp((segment_integral_[k] + partial) / total_, 0.0, 1.0);
+  // Kept within the segment's own ends (the speed is >= 0 there): summed and Horner-evaluated, the
+  // two sides of a knot differed by an ulp, and the fraction stepped back across it.
+  return std::clamp(std::clamp(segment_integral_[k] + partial, segment_integral_[k], segment_integral_[k + 1]) / total_,
+                    0.0, 1.0);
 }
 
 double Timing::evaluate(double frame, int derivative) const {
@@ -249,7 +252,11 @@ double Timing::evaluate(double frame, int derivative) const {
     }
     case Kind::Keys: {
       const double value = curve_->evaluate(frame, derivative).x;
-      return derivative == 0 ? std::clamp(value, 0.0, 1.0) : value;
+      if (derivative != 0) return value;
+      // Steffen keeps each segment between its keys; clamped there so rounding cannot step back
+      // across a knot.
+      const std::size_t k = curve_->find_segment(frame);
+      return std::clamp(value, key_values_[k], key_values_[k + 1]);
     }
     case Kind::Speed:
       return evaluate_speed(frame, derivative);

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "pathpace/bezier.hpp"
 #include "pathpace/knots.hpp"
@@ -134,6 +135,29 @@ TEST(Findings, TinyRampsAreNoRampSoEaseStaysMonotoneWithFiniteAcceleration) {
     const Timing timing = Timing::ease(0.0, 477.859375, options);
     for (double f : {0.0, 1e-306, 2.4920827215280655e-306, 1.0, 477.0})
       EXPECT_TRUE(std::isfinite(timing.acceleration(f))) << shape << " " << f;
+  }
+}
+
+TEST(Findings, SpeedAndKeyedFractionsNeverStepBackAcrossAKnot) {
+  // Found by fuzz_timing once the monotone slack was removed: the knot's summed integral was an
+  // ulp below the Horner value just before it.
+  const Timing speed = Timing::from_speed({-0.015625, 0.0, 0.921875}, {1e-158, 0.0, 0.03125});
+  EXPECT_LE(speed.fraction(-1.718333114002038e-93), speed.fraction(0.0));
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> frames{0.0}, speeds{unit(rng)}, fractions{0.0};
+    for (int i = 1; i < 6; ++i) {
+      frames.push_back(frames.back() + 0.1 + unit(rng));
+      speeds.push_back(trial % 2 ? unit(rng) : unit(rng) * 1e-150);
+      fractions.push_back(i == 5 ? 1.0 : std::min(1.0, fractions.back() + unit(rng) * 0.3));
+    }
+    for (const Timing& timing : {Timing::from_speed(frames, speeds), Timing::from_keys(frames, fractions)})
+      for (std::size_t i = 1; i + 1 < frames.size(); ++i) {
+        const double before = std::nextafter(frames[i], -INFINITY), at = frames[i];
+        EXPECT_LE(timing.fraction(before), timing.fraction(at)) << trial << " " << i;
+        EXPECT_LE(timing.fraction(at), timing.fraction(std::nextafter(at, INFINITY))) << trial << " " << i;
+      }
   }
 }
 

@@ -112,6 +112,7 @@ class RotationSpline {
   // Accumulated rotation angle a(t) = integral from t_begin to t of |omega| dt (radians):
   // non-decreasing; open splines hold a(t_end) beyond the end; closed ones add total_angle()
   // per period.
+  // (At |t| near 1e308 a closed spline's angle exceeds double precision and is +-inf, never NaN.)
   double angle(double t) const;
   // (SpeedIntegral over |omega|, shared with ArcLength; the hinted forms continue from the
   // previous query, so sorted bulk queries search in O(1).)
