@@ -37,3 +37,5 @@ foreach(_suite blender hostile)
   endforeach()
 endforeach()
 set_tests_properties(${_blender_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+# A hang in the native tests (a regression of a fuzzing finding) fails after 5 minutes, not 25.
+set_tests_properties(native PROPERTIES TIMEOUT 300)

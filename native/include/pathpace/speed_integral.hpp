@@ -297,7 +297,10 @@ double SpeedIntegral::integral(double t, const Speed& speed, SpeedIntegralHint& 
   hint.interval = j;
   const std::size_t k = interval_segment_[j];
   const double u = std::clamp((t - knots_[k]) / (knots_[k + 1] - knots_[k]), interval_u_[j], interval_end_u_[j]);
-  return integral_in_interval(speed, j, u);
+  // The rule over [a, u] and the panel's own rule over [a, b] are different quadratures: near b
+  // the partial one can exceed the whole by the panel's tolerance. Clamped to the panel's table
+  // entries, the integral never decreases across panels and never exceeds the total.
+  return std::clamp(integral_in_interval(speed, j, u), cumulative_[j], cumulative_[j + 1]);
 }
 
 template <class Speed>
