@@ -28,6 +28,7 @@ __all__ = [
     "bake_paths",
     "interpolate",
     "interpolate_fcurves",
+    "plan_bakes",
     "selected_fcurves",
 ]
 
