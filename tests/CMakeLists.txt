@@ -78,3 +78,6 @@ add_test(NAME install-cp310
                  ${CMAKE_SOURCE_DIR}/.venv-py3.10/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/install/smoke_cp310.py ${_addon_zip})
 list(APPEND _install_tests install-cp310)
 set_tests_properties(${_install_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# A hang in the native tests (a regression of a fuzzing finding) fails after 5 minutes, not 25.
+set_tests_properties(native PROPERTIES TIMEOUT 300)
