@@ -77,6 +77,10 @@ add_test(NAME install-cp310
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/if_built ${_addon_zip}
                  ${CMAKE_SOURCE_DIR}/.venv-py3.10/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/install/smoke_cp310.py ${_addon_zip})
 list(APPEND _install_tests install-cp310)
+# What the zips hold (exactly the add-on, every ABI, one version) and blender_ext.py validate.
+add_test(NAME install-contents
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install/test_package_contents.py)
+set_tests_properties(install-contents PROPERTIES ENVIRONMENT "PATHPACE_DIST=${PATHPACE_DIST_DIR}")
 set_tests_properties(${_install_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # A hang in the native tests (a regression of a fuzzing finding) fails after 5 minutes, not 25.
