@@ -79,7 +79,8 @@ add_test(NAME install-cp310
 list(APPEND _install_tests install-cp310)
 # What the zips hold (exactly the add-on, every ABI, one version) and blender_ext.py validate.
 add_test(NAME install-contents
-         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install/test_package_contents.py)
+         COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/install/test_package_contents.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/install/test_package_tool.py)
 set_tests_properties(install-contents PROPERTIES ENVIRONMENT "PATHPACE_DIST=${PATHPACE_DIST_DIR}")
 set_tests_properties(${_install_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
