@@ -24,12 +24,13 @@ def _executable(path, text):
 
 @pytest.fixture
 def project(tmp_path):
-    """A CMake project with PathPace's tools/build and tools/test; tools/deps does nothing and
-    ctest only records that it ran."""
+    """A CMake project with PathPace's tools/build and tools/test; tools/deps, package, sanitize
+    and fuzz do nothing and ctest only records that it ran."""
     (tmp_path / "tools").mkdir()
     for name in ("build", "test"):
         shutil.copy(TOOLS / name, tmp_path / "tools" / name)
-    _executable(tmp_path / "tools" / "deps", "#!/bin/sh\nexit 0\n")
+    for stage in ("deps", "package", "sanitize", "fuzz"):  # the stages around the build and ctest
+        _executable(tmp_path / "tools" / stage, "#!/bin/sh\nexit 0\n")
     (tmp_path / "CMakeLists.txt").write_text(CMAKELISTS)
     bin_dir = tmp_path / "bin"
     bin_dir.mkdir()
@@ -62,5 +63,5 @@ def test_a_good_build_succeeds_and_the_tests_run(project):
     build = run(project, "build")
     assert build.returncode == 0, build.stderr
     assert "%]" not in build.stdout  # progress lines are filtered out
-    run(project, "test")
+    assert run(project, "test").returncode == 0
     assert (root / "ctest-ran").exists()
