@@ -7,6 +7,14 @@ from . import compat, properties
 from .write import KeysLost
 
 
+def _failed(operator, error):
+    """Reports an API error in the user's words and returns the operator's status: a refusal
+    (ValueError) changed nothing, CANCELLED; KeysLost was written but not as planned, FINISHED,
+    which keeps the undo step that restores the data."""
+    operator.report({"ERROR"}, str(error))
+    return {"FINISHED"} if isinstance(error, KeysLost) else {"CANCELLED"}
+
+
 class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
     """Make the selected keys' F-curves follow a spline: exact Bezier handles (keys keep frame and value; B-Spline smoothing moves the inner keys onto its curve) or baked samples"""  # noqa: E501 (the tooltip: one line)
 
@@ -31,13 +39,8 @@ class PATHPACE_OT_interpolate_fcurves(bpy.types.Operator):
             return {"CANCELLED"}
         try:
             summary = api.interpolate(fcurves, properties.interpolate_fcurves_options(self))
-        except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        except KeysLost as error:
-            # Written, but not as planned: FINISHED keeps the undo step that restores the curves.
-            self.report({"ERROR"}, str(error))
-            return {"FINISHED"}
+        except (ValueError, KeysLost) as error:
+            return _failed(self, error)
         for warning in summary.warnings:
             self.report({"WARNING"}, warning)
         if summary.curves_changed == 0:
@@ -93,13 +96,8 @@ class PATHPACE_OT_bake_path(bpy.types.Operator):
                 summaries = api.bake(targets, options, progress=lambda f: window_manager.progress_update(int(1000 * f)))
             finally:
                 window_manager.progress_end()
-        except ValueError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        except KeysLost as error:
-            # Written, but not as planned: FINISHED keeps the undo step that restores the keys.
-            self.report({"ERROR"}, str(error))
-            return {"FINISHED"}
+        except (ValueError, KeysLost) as error:
+            return _failed(self, error)
         for summary in summaries:
             for warning in summary.warnings:
                 self.report({"WARNING"}, warning)

@@ -100,8 +100,16 @@ def _check_numbers(options, names, *, optional=()):
         check_number(name, value)
 
 
+class _Options:
+    """What both options classes share: their option names, in field order."""
+
+    @classmethod
+    def names(cls):
+        return tuple(f.name for f in fields(cls))
+
+
 @dataclass(frozen=True)
-class BakeOptions:
+class BakeOptions(_Options):
     """The options of one bake (``pathpace.api.bake_path`` documents each). Names and defaults
     are the API's and the operator's; ``None`` frames mean "automatic"."""
 
@@ -172,13 +180,9 @@ class BakeOptions:
                 "their frames: use timing CONSTANT, EASE or CURVE"
             )
 
-    @classmethod
-    def names(cls):
-        return tuple(f.name for f in fields(cls))
-
 
 @dataclass(frozen=True)
-class InterpolateOptions:
+class InterpolateOptions(_Options):
     """The options of one F-curve interpolation (``pathpace.api.interpolate_fcurves``)."""
 
     method: str = "CATMULL_ROM"
@@ -195,7 +199,3 @@ class InterpolateOptions:
             self, {"method": FCURVE_METHODS, "scope": SCOPES, "output": OUTPUTS, "end": FCURVE_END_CONDITIONS}
         )
         _check_numbers(self, ("tension", "continuity", "bias", "step"))
-
-    @classmethod
-    def names(cls):
-        return tuple(f.name for f in fields(cls))
